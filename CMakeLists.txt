@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(rlfj VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(RLFJ_WERROR "Treat warnings as errors" ON)
+option(RLFJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RLFJ_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(RLFJ_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra)
+# GCC 12 reports a false -Wrestrict inside libstdc++'s std::string at -O3 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(RLFJ_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(RLFJ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 QUIET)
+
+# The generated code lives in generated/<robot>/; a robot is picked up by
+# globbing, so adding one needs no CMake edit (see README, "Adding a robot").
+set(RLFJ_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(codegen)
+add_subdirectory(runtime)
+add_subdirectory(verify)
+add_subdirectory(identify)
+add_subdirectory(cli)
+
+if(RLFJ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RLFJ_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+add_library(rlfj_cli_codegen codegen_command.cc)
+target_include_directories(rlfj_cli_codegen PUBLIC ${RLFJ_SOURCE_ROOT})
+target_link_libraries(rlfj_cli_codegen PUBLIC rlfj_codegen PRIVATE fmt::fmt)
+
+# Bootstrap: regenerates code without depending on any generated code.
+add_executable(rlfj-codegen bootstrap_main.cc)
+target_link_libraries(rlfj-codegen PRIVATE rlfj_cli_codegen)
+
+add_executable(rlfj main.cc)
+target_link_libraries(rlfj PRIVATE rlfj_cli_codegen rlfj_verify rlfj_runtime fmt::fmt)

@@ -1,0 +1,10 @@
+add_library(rlfj_codegen
+  codegen.cc
+  dag.cc
+  description.cc
+  emitter.cc
+  model.cc)
+target_include_directories(rlfj_codegen PUBLIC ${RLFJ_SOURCE_ROOT})
+target_link_libraries(rlfj_codegen
+  PUBLIC PkgConfig::GINAC
+  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -1,0 +1,40 @@
+#ifndef RLFJ_CODEGEN_CODEGEN_H_
+#define RLFJ_CODEGEN_CODEGEN_H_
+
+#include <map>
+#include <string>
+
+#include "codegen/description.h"
+#include "codegen/model.h"
+
+namespace rlfj {
+
+inline constexpr const char* kGeneratorVersion = "0.1.0";
+
+struct FunctionStats {
+  std::string name;
+  size_t outputs = 0, temporaries = 0, flops = 0;
+};
+
+struct CodegenResult {
+  std::map<std::string, std::string> files;  // file name -> contents
+  std::vector<FunctionStats> functions;
+  double derive_seconds = 0, emit_seconds = 0;
+};
+
+// Derives the model of `desc` and renders generated/<robot>/ (model.hpp,
+// meta.json). `source_label` is the description's path as recorded in the
+// header, e.g. "robots/imi2.yaml". Deterministic: same input, same bytes.
+CodegenResult RenderRobot(const PlantDescription& desc, const std::string& source_label);
+
+// Writes `files` into `out_dir` atomically: everything goes to a sibling
+// temporary folder that then replaces `out_dir`. An existing `out_dir` that
+// was not written by rlfj codegen is only replaced when `force` is set.
+void WriteOutputDir(const std::map<std::string, std::string>& files, const std::string& out_dir, bool force);
+
+// FNV-1a 64-bit digest of `text`, as 16 hex digits (staleness check, not security).
+std::string SourceHash(const std::string& text);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_CODEGEN_CODEGEN_H_

@@ -1,0 +1,130 @@
+#include "codegen/dag.h"
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+namespace rlfj {
+namespace {
+
+bool IsTrivial(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::constant>(e))
+    return true;
+  return GiNaC::is_a<GiNaC::mul>(e) && e.nops() == 2 &&
+         ((GiNaC::is_a<GiNaC::numeric>(e.op(0)) && GiNaC::is_a<GiNaC::symbol>(e.op(1))) ||
+          (GiNaC::is_a<GiNaC::numeric>(e.op(1)) && GiNaC::is_a<GiNaC::symbol>(e.op(0))));
+}
+
+void CollectSymbols(const GiNaC::ex& e, std::set<GiNaC::ex, GiNaC::ex_is_less>& out) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    out.insert(e);
+    return;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) CollectSymbols(e.op(i), out);
+}
+
+}  // namespace
+
+std::string ToString(const GiNaC::ex& e) {
+  std::ostringstream os;
+  os << e;
+  return os.str();
+}
+
+GiNaC::ex Dag::Add(const GiNaC::ex& e) {
+  if (IsTrivial(e)) return e;
+  auto it = index_of_definition_.find(e);
+  if (it != index_of_definition_.end()) return symbols_[it->second];
+  const size_t i = symbols_.size();
+  symbols_.emplace_back("n" + std::to_string(i));
+  definitions_.push_back(e);
+  index_of_symbol_.emplace(symbols_.back(), i);
+  index_of_definition_.emplace(e, i);
+  return symbols_.back();
+}
+
+bool Dag::IsNode(const GiNaC::ex& e) const { return index_of_symbol_.count(e) != 0; }
+
+size_t Dag::Index(const GiNaC::ex& e) const { return index_of_symbol_.at(e); }
+
+std::vector<GiNaC::symbol> Dag::SymbolsOf(const GiNaC::ex& e) const {
+  std::set<GiNaC::ex, GiNaC::ex_is_less> found;
+  CollectSymbols(e, found);
+  std::vector<GiNaC::symbol> syms;
+  for (const auto& s : found) syms.push_back(GiNaC::ex_to<GiNaC::symbol>(s));
+  std::sort(syms.begin(), syms.end(), [this](const GiNaC::symbol& a, const GiNaC::symbol& b) {
+    const bool na = IsNode(a), nb = IsNode(b);
+    if (na != nb) return na;
+    if (na) return Index(a) < Index(b);
+    return a.get_name() < b.get_name();
+  });
+  return syms;
+}
+
+GiNaC::ex Dag::Derivative(const GiNaC::ex& e, Direction& dir) {
+  GiNaC::ex sum = 0;
+  for (const GiNaC::symbol& s : SymbolsOf(e)) {
+    GiNaC::ex ds;
+    if (IsNode(s)) {
+      const size_t i = Index(s);
+      auto it = dir.node_cache_.find(i);
+      if (it == dir.node_cache_.end()) {
+        const GiNaC::ex def = definitions_[i];  // a copy: Derivative() grows definitions_
+        const GiNaC::ex d = Derivative(def, dir);
+        it = dir.node_cache_.emplace(i, d).first;
+      }
+      ds = it->second;
+    } else {
+      auto it = dir.seeds_.find(s);
+      if (it == dir.seeds_.end()) continue;
+      ds = it->second;
+    }
+    if (ds.is_zero()) continue;
+    sum += e.diff(s) * ds;
+  }
+  return Add(sum);
+}
+
+std::vector<size_t> Dag::Reachable(const std::vector<GiNaC::ex>& roots) const {
+  std::vector<char> mark(symbols_.size(), 0);
+  std::vector<size_t> stack;
+  auto visit = [&](const GiNaC::ex& e) {
+    std::set<GiNaC::ex, GiNaC::ex_is_less> found;
+    CollectSymbols(e, found);
+    for (const auto& s : found)
+      if (IsNode(s) && !mark[Index(s)]) {
+        mark[Index(s)] = 1;
+        stack.push_back(Index(s));
+      }
+  };
+  for (const auto& r : roots) visit(r);
+  while (!stack.empty()) {
+    const size_t i = stack.back();
+    stack.pop_back();
+    visit(definitions_[i]);
+  }
+  std::vector<size_t> out;
+  for (size_t i = 0; i < mark.size(); ++i)
+    if (mark[i]) out.push_back(i);
+  return out;
+}
+
+GiNaC::ex Dag::Expand(const GiNaC::ex& e) const {
+  GiNaC::exmap m;
+  for (size_t i : Reachable({e})) m[symbols_[i]] = definitions_[i].subs(m, GiNaC::subs_options::no_pattern);
+  return e.subs(m, GiNaC::subs_options::no_pattern);
+}
+
+GiNaC::ex Dag::Evaluate(const GiNaC::ex& e, const GiNaC::exmap& values,
+                        std::map<size_t, GiNaC::ex>& cache) const {
+  GiNaC::exmap m = values;
+  for (size_t i : Reachable({e})) {
+    auto it = cache.find(i);
+    if (it == cache.end())
+      it = cache.emplace(i, GiNaC::evalf(definitions_[i].subs(m, GiNaC::subs_options::no_pattern))).first;
+    m[symbols_[i]] = it->second;
+  }
+  return GiNaC::evalf(e.subs(m, GiNaC::subs_options::no_pattern));
+}
+
+}  // namespace rlfj

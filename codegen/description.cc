@@ -1,0 +1,352 @@
+#include "codegen/description.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "codegen/input_error.h"
+
+namespace rlfj {
+namespace {
+
+int LineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
+                         const std::string& message) const {
+    throw InputError(file_, node ? LineOf(node) : 0, key, message);
+  }
+
+  void CheckKeys(const YAML::Node& map, const std::string& where,
+                 const std::set<std::string>& allowed) const {
+    if (!map.IsMap()) Fail(map, where, "expected a mapping");
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (!allowed.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        Fail(kv.first, Join(where, k), "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  YAML::Node Require(const YAML::Node& map, const std::string& where, const std::string& k) const {
+    YAML::Node n = map[k];
+    if (!n) Fail(map, Join(where, k), "missing required key");
+    return n;
+  }
+
+  std::string String(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) Fail(n, key, "expected a scalar");
+    return n.as<std::string>();
+  }
+
+  // A numeric constant: a number or a constant expression such as "200e-6*62.6^2".
+  double Number(const YAML::Node& n, const std::string& key) const {
+    const GiNaC::ex e = Expr(n, key, GiNaC::symtab{});
+    const GiNaC::ex v = GiNaC::evalf(e);
+    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+      Fail(n, key, "expected a real number, got '" + String(n, key) + "'");
+    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  }
+
+  GiNaC::ex Expr(const YAML::Node& n, const std::string& key, const GiNaC::symtab& table) const {
+    return ParseExpression(String(n, key), table, file_, LineOf(n), key);
+  }
+
+  SourcedExpr Sourced(const YAML::Node& n, const std::string& key,
+                      const GiNaC::symtab& table) const {
+    return SourcedExpr{Expr(n, key, table), key, LineOf(n)};
+  }
+
+  std::vector<double> Vector(const YAML::Node& n, const std::string& key, size_t size) const {
+    if (!n.IsSequence()) Fail(n, key, "expected a list of " + std::to_string(size) + " numbers");
+    if (n.size() != size)
+      Fail(n, key,
+           "expected " + std::to_string(size) + " entries (one per joint), got " +
+               std::to_string(n.size()));
+    std::vector<double> v;
+    for (size_t i = 0; i < size; ++i) v.push_back(Number(n[i], Index(key, i)));
+    return v;
+  }
+
+  static std::string Join(const std::string& a, const std::string& b) {
+    return a.empty() ? b : a + "." + b;
+  }
+  static std::string Index(const std::string& a, size_t i) {
+    return a + "[" + std::to_string(i) + "]";
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+void ReadActuators(const Reader& r, const YAML::Node& root, PlantDescription& d) {
+  const YAML::Node act = r.Require(root, "", "actuators");
+  r.CheckKeys(act, "actuators", {"J", "B", "K_m", "J_bar", "K_m_bar"});
+  const size_t n = d.joint_names.size();
+  auto positive = [&](const YAML::Node& node, const std::string& key, std::vector<double> v) {
+    for (size_t i = 0; i < v.size(); ++i)
+      if (!(v[i] > 0))
+        r.Fail(node[i], Reader::Index(key, i), "must be positive (diagonal of a positive-definite matrix)");
+    return v;
+  };
+  d.actuators.J = positive(r.Require(act, "actuators", "J"), "actuators.J",
+                           r.Vector(act["J"], "actuators.J", n));
+  d.actuators.B = positive(r.Require(act, "actuators", "B"), "actuators.B",
+                           r.Vector(act["B"], "actuators.B", n));
+  d.actuators.K_m = positive(r.Require(act, "actuators", "K_m"), "actuators.K_m",
+                             r.Vector(act["K_m"], "actuators.K_m", n));
+  d.actuators.J_bar = r.Number(r.Require(act, "actuators", "J_bar"), "actuators.J_bar");
+  d.actuators.K_m_bar = r.Number(r.Require(act, "actuators", "K_m_bar"), "actuators.K_m_bar");
+  for (size_t i = 0; i < n; ++i) {
+    if (!(d.actuators.J[i] < d.actuators.J_bar))
+      r.Fail(act["J_bar"], "actuators.J_bar", "Assumption 2 needs J_bar > max J");
+    if (!(d.actuators.K_m[i] < d.actuators.K_m_bar))
+      r.Fail(act["K_m_bar"], "actuators.K_m_bar", "Assumption 2 needs K_m_bar > max K_m");
+  }
+}
+
+GiNaC::symtab JointSymbols(PlantDescription& d) {
+  GiNaC::symtab table;
+  for (size_t i = 0; i < d.joint_names.size(); ++i) {
+    const std::string qi = "q" + std::to_string(i + 1), qdi = "qd" + std::to_string(i + 1);
+    d.q.emplace_back(qi);
+    d.qd.emplace_back(qdi);
+    table[qi] = d.q.back();
+  }
+  return table;
+}
+
+std::vector<std::vector<SourcedExpr>> ReadMatrix(const Reader& r, const YAML::Node& node,
+                                                 const std::string& key, size_t n,
+                                                 const GiNaC::symtab& table) {
+  if (!node.IsSequence() || node.size() != n)
+    r.Fail(node, key, "expected " + std::to_string(n) + " rows of " + std::to_string(n) + " expressions");
+  std::vector<std::vector<SourcedExpr>> m(n);
+  for (size_t i = 0; i < n; ++i) {
+    const std::string ki = Reader::Index(key, i);
+    if (!node[i].IsSequence() || node[i].size() != n)
+      r.Fail(node[i], ki, "expected a row of " + std::to_string(n) + " expressions");
+    for (size_t j = 0; j < n; ++j) m[i].push_back(r.Sourced(node[i][j], Reader::Index(ki, j), table));
+  }
+  return m;
+}
+
+void ReadExplicit(const Reader& r, const YAML::Node& root, PlantDescription& d) {
+  r.CheckKeys(root, "", {"name", "description", "form", "joints", "parameters", "mass_matrix",
+                         "potential_energy", "friction", "printed_coriolis_matrix", "actuators"});
+  const YAML::Node joints = r.Require(root, "", "joints");
+  if (!joints.IsSequence() || joints.size() == 0) r.Fail(joints, "joints", "expected a non-empty list of joint names");
+  for (size_t i = 0; i < joints.size(); ++i) d.joint_names.push_back(r.String(joints[i], Reader::Index("joints", i)));
+  const size_t n = d.joint_names.size();
+  GiNaC::symtab table = JointSymbols(d);
+
+  const YAML::Node params = r.Require(root, "", "parameters");
+  if (!params.IsMap() || params.size() == 0) r.Fail(params, "parameters", "expected a mapping name: value");
+  for (const auto& kv : params) {
+    Parameter p;
+    p.name = kv.first.as<std::string>();
+    const std::string key = "parameters." + p.name;
+    if (!std::regex_match(p.name, std::regex("[A-Za-z][A-Za-z0-9_]*")) || table.count(p.name) ||
+        p.name == "pi" || std::regex_match(p.name, std::regex("qd?[0-9]+")))
+      r.Fail(kv.first, key, "invalid or reserved parameter name");
+    if (kv.second.IsMap()) {
+      r.CheckKeys(kv.second, key, {"value", "description"});
+      p.value = r.Number(r.Require(kv.second, key, "value"), key + ".value");
+      if (kv.second["description"]) p.description = r.String(kv.second["description"], key + ".description");
+    } else {
+      p.value = r.Number(kv.second, key);
+    }
+    d.parameters.push_back(p);
+    d.theta.emplace_back(p.name);
+    table[p.name] = d.theta.back();
+  }
+
+  d.mass_matrix = ReadMatrix(r, r.Require(root, "", "mass_matrix"), "mass_matrix", n, table);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (!(d.mass_matrix[i][j].expr - d.mass_matrix[j][i].expr).expand().is_zero())
+        r.Fail(root["mass_matrix"][i][j], d.mass_matrix[i][j].key,
+               "mass matrix is not symmetric: differs from " + d.mass_matrix[j][i].key);
+
+  if (root["potential_energy"])
+    d.potential_energy = r.Sourced(root["potential_energy"], "potential_energy", table);
+  else
+    d.potential_energy = SourcedExpr{0, "potential_energy", 0};
+
+  const YAML::Node fr = r.Require(root, "", "friction");
+  if (!fr.IsSequence() || fr.size() != n)
+    r.Fail(fr, "friction", "expected " + std::to_string(n) + " expressions (diagonal of F_d)");
+  for (size_t i = 0; i < n; ++i) d.friction.push_back(r.Sourced(fr[i], Reader::Index("friction", i), table));
+
+  if (root["printed_coriolis_matrix"]) {
+    GiNaC::symtab with_qd = table;
+    for (size_t i = 0; i < n; ++i) with_qd["qd" + std::to_string(i + 1)] = d.qd[i];
+    d.printed_coriolis = ReadMatrix(r, root["printed_coriolis_matrix"], "printed_coriolis_matrix", n, with_qd);
+  }
+}
+
+void ReadSerialChain(const Reader& r, const YAML::Node& root, PlantDescription& d) {
+  r.CheckKeys(root, "", {"name", "description", "form", "convention", "gravity", "links", "actuators"});
+  const std::string conv = r.String(r.Require(root, "", "convention"), "convention");
+  if (conv == "standard")
+    d.convention = DhConvention::kStandard;
+  else if (conv == "modified")
+    d.convention = DhConvention::kModified;
+  else
+    r.Fail(root["convention"], "convention", "expected 'standard' or 'modified', got '" + conv + "'");
+
+  const YAML::Node g = r.Require(root, "", "gravity");
+  if (!g.IsSequence() || g.size() != 3) r.Fail(g, "gravity", "expected [gx, gy, gz] in the base frame");
+  for (int k = 0; k < 3; ++k) d.gravity[k] = r.Expr(g[k], Reader::Index("gravity", k), GiNaC::symtab{});
+
+  const YAML::Node links = r.Require(root, "", "links");
+  if (!links.IsSequence() || links.size() == 0) r.Fail(links, "links", "expected a non-empty list of links");
+  const size_t n = links.size();
+  std::vector<double> friction;
+  for (size_t i = 0; i < n; ++i) {
+    const YAML::Node l = links[i];
+    const std::string key = Reader::Index("links", i);
+    r.CheckKeys(l, key, {"name", "dh", "mass", "com", "inertia", "friction"});
+    d.joint_names.push_back(r.String(r.Require(l, key, "name"), key + ".name"));
+    const YAML::Node dh = r.Require(l, key, "dh");
+    r.CheckKeys(dh, key + ".dh", {"a", "alpha", "d", "theta_offset"});
+    DhRow row;
+    row.a = r.Expr(r.Require(dh, key + ".dh", "a"), key + ".dh.a", {});
+    row.alpha = r.Expr(r.Require(dh, key + ".dh", "alpha"), key + ".dh.alpha", {});
+    row.d = r.Expr(r.Require(dh, key + ".dh", "d"), key + ".dh.d", {});
+    row.theta_offset = dh["theta_offset"] ? r.Expr(dh["theta_offset"], key + ".dh.theta_offset", {}) : GiNaC::ex(0);
+    d.dh.push_back(row);
+
+    const double m = r.Number(r.Require(l, key, "mass"), key + ".mass");
+    if (m < 0) r.Fail(l["mass"], key + ".mass", "mass must be non-negative");
+    const YAML::Node comn = r.Require(l, key, "com");
+    if (!comn.IsSequence() || comn.size() != 3) r.Fail(comn, key + ".com", "expected [x, y, z] in the link frame");
+    double c[3];
+    for (int k = 0; k < 3; ++k) c[k] = r.Number(comn[k], Reader::Index(key + ".com", k));
+    const YAML::Node in = r.Require(l, key, "inertia");
+    r.CheckKeys(in, key + ".inertia", {"xx", "yy", "zz", "xy", "xz", "yz"});
+    auto I = [&](const char* k) { return r.Number(r.Require(in, key + ".inertia", k), key + ".inertia." + k); };
+    const double ixx = I("xx"), iyy = I("yy"), izz = I("zz"), ixy = I("xy"), ixz = I("xz"), iyz = I("yz");
+    // Parallel-axis theorem: inertia about the link-frame origin.
+    const double cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    const double io[6] = {ixx + m * (cc - c[0] * c[0]), ixy - m * c[0] * c[1], ixz - m * c[0] * c[2],
+                          iyy + m * (cc - c[1] * c[1]), iyz - m * c[1] * c[2], izz + m * (cc - c[2] * c[2])};
+    const double values[10] = {io[0], io[1], io[2], io[3], io[4], io[5], m * c[0], m * c[1], m * c[2], m};
+    static const char* kNames[10] = {"xx", "xy", "xz", "yy", "yz", "zz", "mx", "my", "mz", "m"};
+    static const char* kWhat[10] = {"inertia xx about frame origin", "inertia xy about frame origin",
+                                    "inertia xz about frame origin", "inertia yy about frame origin",
+                                    "inertia yz about frame origin", "inertia zz about frame origin",
+                                    "first moment m*cx", "first moment m*cy", "first moment m*cz", "mass"};
+    for (int k = 0; k < 10; ++k) {
+      Parameter p{std::string(kNames[k]) + std::to_string(i + 1), values[k],
+                  std::string(kWhat[k]) + " of link " + std::to_string(i + 1)};
+      d.parameters.push_back(p);
+    }
+    friction.push_back(l["friction"] ? r.Number(l["friction"], key + ".friction") : 0.0);
+    if (friction.back() < 0) r.Fail(l["friction"], key + ".friction", "viscous friction must be non-negative");
+  }
+  for (size_t i = 0; i < n; ++i)
+    d.parameters.push_back(Parameter{"fv" + std::to_string(i + 1), friction[i],
+                                     "viscous friction of joint " + std::to_string(i + 1)});
+  for (const auto& p : d.parameters) d.theta.emplace_back(p.name);
+  JointSymbols(d);
+}
+
+}  // namespace
+
+std::vector<double> PlantDescription::theta_values() const {
+  std::vector<double> v;
+  for (const auto& p : parameters) v.push_back(p.value);
+  return v;
+}
+
+GiNaC::ex ParseExpression(const std::string& text, const GiNaC::symtab& symbols,
+                          const std::string& file, int line, const std::string& key) {
+  // Decimal literals become exact rationals ("0.43" -> "(43/100)"), so that
+  // sums do not depend on GiNaC's (run-dependent) operand order.
+  static const std::regex kDecimal(R"((^|[^A-Za-z0-9_.])([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?)");
+  std::string out;
+  auto begin = std::sregex_iterator(text.begin(), text.end(), kDecimal);
+  size_t last = 0;
+  for (auto it = begin; it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    out += text.substr(last, m.position(2) - last);
+    std::string mant = m[2].str();
+    long exp10 = m[3].matched ? std::stol(m[3].str().substr(1)) : 0;
+    const size_t dot = mant.find('.');
+    if (dot != std::string::npos) {
+      exp10 -= static_cast<long>(mant.size() - dot - 1);
+      mant.erase(dot, 1);
+    }
+    if (mant.empty()) mant = "0";
+    std::string num = mant, den = "1";
+    if (exp10 > 0) num += std::string(exp10, '0');
+    if (exp10 < 0) den += std::string(-exp10, '0');
+    out += "(" + num + "/" + den + ")";
+    last = m.position(0) + m.length(0);
+  }
+  out += text.substr(last);
+
+  GiNaC::symtab table = symbols;
+  table["pi"] = GiNaC::Pi;
+  GiNaC::parser reader(table, /*strict=*/true);
+  try {
+    return reader(out);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    static const std::regex kUnknown(R"(symbol \"([^\"]+)\" not found)");
+    std::smatch m;
+    if (std::regex_search(what, m, kUnknown))
+      throw InputError(file, line, key, "undefined symbol '" + m[1].str() + "' in '" + text + "'");
+    throw InputError(file, line, key, "cannot parse expression '" + text + "': " + what);
+  }
+}
+
+PlantDescription LoadDescription(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  PlantDescription d;
+  d.file = path;
+  d.source_text = ss.str();
+  Reader r(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(d.source_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(path, 0, "", "expected a mapping at the top level");
+  try {
+    d.name = r.String(r.Require(root, "", "name"), "name");
+    if (!std::regex_match(d.name, std::regex("[a-z][a-z0-9_]*")))
+      r.Fail(root["name"], "name", "must be a lower-case identifier ([a-z][a-z0-9_]*): it names a C++ namespace");
+    if (root["description"]) d.summary = r.String(root["description"], "description");
+    const std::string form = r.String(r.Require(root, "", "form"), "form");
+    if (form == "explicit") {
+      d.form = PlantDescription::Form::kExplicit;
+      ReadExplicit(r, root, d);
+    } else if (form == "serial_chain") {
+      d.form = PlantDescription::Form::kSerialChain;
+      ReadSerialChain(r, root, d);
+    } else {
+      r.Fail(root["form"], "form", "expected 'explicit' or 'serial_chain', got '" + form + "'");
+    }
+    ReadActuators(r, root, d);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid value: " + e.msg);
+  }
+  return d;
+}
+
+}  // namespace rlfj

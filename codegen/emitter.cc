@@ -1,0 +1,431 @@
+#include "codegen/emitter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace rlfj {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+std::string Exact(const numeric& v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// FNV-1a, for a structural sort key that is the same on every run.
+struct Hasher {
+  uint64_t h = 1469598103934665603ull;
+  void Bytes(const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0xff) * 1099511628211ull;
+  }
+  void Word(uint64_t w) { Bytes(std::to_string(w)); }
+};
+
+// Canonical expression graph. Every value is carried as coefficient × node,
+// so numeric factors and signs never sit inside a node.
+struct Node {
+  enum Kind { kLeaf, kAdd, kMul, kFunc } kind = kLeaf;
+  std::string text;                              // leaf: C++ text; func: name
+  numeric constant = 0;                          // add: constant term; mul: coefficient
+  std::vector<std::pair<numeric, int>> terms;    // add: coefficient × child
+  std::vector<std::pair<int, int>> factors;      // mul: child ^ exponent
+  std::vector<int> args;                         // func
+  uint64_t key = 0;                              // structural sort key
+};
+
+struct Scaled {
+  numeric coef;
+  int id;  // -1: the value is just `coef`
+};
+
+class Canonicalizer {
+ public:
+  Canonicalizer(const Dag& dag, const std::vector<std::pair<GiNaC::symbol, std::string>>& inputs) : dag_(dag) {
+    for (const auto& [s, text] : inputs) inputs_.emplace(s, text);
+  }
+
+  Scaled Convert(const ex& e) {
+    if (GiNaC::is_a<numeric>(e)) {
+      const numeric& v = GiNaC::ex_to<numeric>(e);
+      if (v.is_rational()) return {v, -1};
+      if (!v.is_real()) throw std::runtime_error("emitter: complex constant " + ToString(e));
+      return {1, Leaf(DoubleLiteral(v.to_double()))};
+    }
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      if (dag_.IsNode(e)) {
+        const size_t i = dag_.Index(e);
+        auto it = node_memo_.find(i);
+        if (it == node_memo_.end()) it = node_memo_.emplace(i, Convert(dag_.Definition(i))).first;
+        return it->second;
+      }
+      auto it = inputs_.find(e);
+      if (it == inputs_.end())
+        throw std::runtime_error("emitter: symbol '" + ToString(e) + "' is not an input of this function");
+      return {1, Leaf(it->second)};
+    }
+    if (GiNaC::is_a<GiNaC::constant>(e)) return {1, Leaf(DoubleLiteral(GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double()))};
+    if (GiNaC::is_a<GiNaC::add>(e)) return ConvertAdd(e);
+    if (GiNaC::is_a<GiNaC::mul>(e) || GiNaC::is_a<GiNaC::power>(e)) return ConvertMul(e);
+    if (GiNaC::is_a<GiNaC::function>(e)) return ConvertFunc(e);
+    throw std::runtime_error("emitter: cannot emit '" + ToString(e) + "'");
+  }
+
+  int Materialize(const Scaled& s) {
+    if (s.id < 0) return Leaf(DoubleLiteral(s.coef.to_double()));
+    if (s.coef == 1) return s.id;
+    Node n;
+    n.kind = Node::kMul;
+    n.constant = s.coef;
+    n.factors = {{s.id, 1}};
+    return Intern(std::move(n));
+  }
+
+  const Node& node(int id) const { return nodes_[id]; }
+  size_t size() const { return nodes_.size(); }
+
+ private:
+  int Leaf(const std::string& text) {
+    Node n;
+    n.kind = Node::kLeaf;
+    n.text = text;
+    return Intern(std::move(n));
+  }
+
+  bool Less(int a, int b) const {
+    const Node &x = nodes_[a], &y = nodes_[b];
+    if ((x.kind == Node::kLeaf) != (y.kind == Node::kLeaf)) return x.kind == Node::kLeaf;
+    if (x.kind == Node::kLeaf) return x.text < y.text;
+    if (x.key != y.key) return x.key < y.key;
+    return false;
+  }
+
+  int Intern(Node n) {
+    std::string id = std::to_string(n.kind) + "|" + n.text + "|" + Exact(n.constant);
+    Hasher h;
+    h.Bytes(id);
+    for (const auto& [c, child] : n.terms) {
+      id += "|" + Exact(c) + "*" + std::to_string(child);
+      h.Bytes(Exact(c));
+      h.Word(nodes_[child].key);
+    }
+    for (const auto& [child, k] : n.factors) {
+      id += "|" + std::to_string(child) + "^" + std::to_string(k);
+      h.Word(nodes_[child].key);
+      h.Word(static_cast<uint64_t>(k));
+    }
+    for (int a : n.args) {
+      id += "|" + std::to_string(a);
+      h.Word(nodes_[a].key);
+    }
+    auto it = intern_.find(id);
+    if (it != intern_.end()) return it->second;
+    n.key = h.h;
+    nodes_.push_back(std::move(n));
+    intern_.emplace(id, static_cast<int>(nodes_.size() - 1));
+    return static_cast<int>(nodes_.size() - 1);
+  }
+
+  Scaled ConvertAdd(const ex& e) {
+    numeric constant = 0;
+    std::map<int, numeric> coef;
+    for (size_t i = 0; i < e.nops(); ++i) {
+      const Scaled s = Convert(e.op(i));
+      if (s.id < 0) {
+        constant += s.coef;
+        continue;
+      }
+      const Node& n = nodes_[s.id];
+      if (n.kind == Node::kAdd) {  // flatten a nested sum
+        constant += s.coef * n.constant;
+        for (const auto& [c, child] : n.terms) coef[child] += s.coef * c;
+      } else {
+        coef[s.id] += s.coef;
+      }
+    }
+    std::vector<std::pair<numeric, int>> terms;
+    for (const auto& [child, c] : coef)
+      if (!c.is_zero()) terms.emplace_back(c, child);
+    if (terms.empty()) return {constant, -1};
+    if (terms.size() == 1 && constant.is_zero()) return {terms[0].first, terms[0].second};
+    std::sort(terms.begin(), terms.end(), [&](const auto& a, const auto& b) { return Less(a.second, b.second); });
+    // Sign convention: the leading term's coefficient is positive.
+    const numeric sign = terms[0].first.is_negative() ? numeric(-1) : numeric(1);
+    Node n;
+    n.kind = Node::kAdd;
+    n.constant = sign * constant;
+    for (auto& [c, child] : terms) n.terms.emplace_back(sign * c, child);
+    return {sign, Intern(std::move(n))};
+  }
+
+  Scaled ConvertMul(const ex& e) {
+    numeric coef = 1;
+    std::map<int, int> exps;
+    auto factor = [&](const ex& base, const ex& exponent) {
+      if (!GiNaC::is_a<numeric>(exponent) || !GiNaC::ex_to<numeric>(exponent).is_integer()) {
+        const Scaled s = ConvertPow(base, exponent);
+        coef *= s.coef;
+        if (s.id >= 0) exps[s.id] += 1;
+        return;
+      }
+      const int k = GiNaC::ex_to<numeric>(exponent).to_int();
+      const Scaled b = Convert(base);
+      coef *= b.coef.power(numeric(k));
+      if (b.id < 0) return;
+      const Node& n = nodes_[b.id];
+      if (n.kind == Node::kMul && n.constant == 1) {
+        for (const auto& [child, kk] : n.factors) exps[child] += kk * k;
+      } else {
+        exps[b.id] += k;
+      }
+    };
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+      factor(e.op(0), e.op(1));
+    } else {
+      for (size_t i = 0; i < e.nops(); ++i) {
+        const ex f = e.op(i);
+        if (GiNaC::is_a<GiNaC::power>(f))
+          factor(f.op(0), f.op(1));
+        else
+          factor(f, 1);
+      }
+    }
+    std::vector<std::pair<int, int>> factors;
+    for (const auto& [child, k] : exps)
+      if (k != 0) factors.emplace_back(child, k);
+    if (coef.is_zero()) return {0, -1};
+    if (factors.empty()) return {coef, -1};
+    if (factors.size() == 1 && factors[0].second == 1) return {coef, factors[0].first};
+    std::sort(factors.begin(), factors.end(), [&](const auto& a, const auto& b) { return Less(a.first, b.first); });
+    Node n;
+    n.kind = Node::kMul;
+    n.constant = 1;
+    n.factors = std::move(factors);
+    return {coef, Intern(std::move(n))};
+  }
+
+  Scaled ConvertPow(const ex& base, const ex& exponent) {
+    const int b = Materialize(Convert(base));
+    Node n;
+    n.kind = Node::kFunc;
+    if (exponent == GiNaC::numeric(1, 2)) {
+      n.text = "sqrt";
+      n.args = {b};
+    } else {
+      n.text = "pow";
+      n.args = {b, Materialize(Convert(exponent))};
+    }
+    return {1, Intern(std::move(n))};
+  }
+
+  Scaled ConvertFunc(const ex& e) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    static const std::map<std::string, int> kParity = {{"sin", -1}, {"tan", -1}, {"sinh", -1}, {"tanh", -1},
+                                                       {"cos", 1},  {"cosh", 1}, {"exp", 0},   {"log", 0},
+                                                       {"abs", 1}};
+    auto it = kParity.find(name);
+    if (it == kParity.end()) throw std::runtime_error("emitter: function '" + name + "' is not supported");
+    if (e.nops() != 1) throw std::runtime_error("emitter: '" + name + "' takes one argument");
+    Scaled arg = Convert(e.op(0));
+    if (arg.id < 0)  // a function of a number is a number
+      return {1, Leaf(DoubleLiteral(GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double()))};
+    numeric sign = 1;
+    if (arg.coef.is_negative() && it->second != 0) {
+      arg.coef = -arg.coef;
+      if (it->second < 0) sign = -1;
+    }
+    Node n;
+    n.kind = Node::kFunc;
+    n.text = name == "abs" ? "abs" : name;
+    n.args = {Materialize(arg)};
+    return {sign, Intern(std::move(n))};
+  }
+
+  const Dag& dag_;
+  std::map<ex, std::string, GiNaC::ex_is_less> inputs_;
+  std::map<size_t, Scaled> node_memo_;
+  std::vector<Node> nodes_;
+  std::unordered_map<std::string, int> intern_;
+};
+
+class Printer {
+ public:
+  Printer(const Canonicalizer& c, std::ostringstream& body, EmitStats& stats) : c_(c), body_(body), stats_(stats) {}
+
+  void CountUses(int id) {
+    if (uses_[id]++ > 0) return;
+    const Node& n = c_.node(id);
+    for (const auto& t : n.terms) CountUses(t.second);
+    for (const auto& f : n.factors) CountUses(f.first);
+    for (int a : n.args) CountUses(a);
+  }
+
+  // Text of node `id` as an operand; introduces a temporary when shared or long.
+  std::string Operand(int id, bool force_temp = false) {
+    auto done = name_.find(id);
+    if (done != name_.end()) return done->second;
+    const Node& n = c_.node(id);
+    if (n.kind == Node::kLeaf) return n.text;
+    std::string text = Text(n);
+    if (force_temp || uses_[id] > 1 || text.size() > 160) {
+      const std::string t = "t" + std::to_string(stats_.temporaries++);
+      body_ << "  const Scalar " << t << " = " << text << ";\n";
+      name_[id] = t;
+      return t;
+    }
+    name_[id] = Wrap(n, text);
+    return name_[id];
+  }
+
+  std::string Value(const Scaled& s) {
+    if (s.id < 0) return "Scalar(" + DoubleLiteral(s.coef.to_double()) + ")";
+    std::string x = Operand(s.id);
+    if (s.coef == 1 && x.size() > 1 && x.front() == '(' && uses_[s.id] == 1) x = x.substr(1, x.size() - 2);
+    if (s.coef == 1) return x;
+    if (s.coef == -1) return "-" + x;
+    ++stats_.flops;
+    return DoubleLiteral(s.coef.to_double()) + "*" + x;
+  }
+
+ private:
+  // Operands of a product must not be sums unparenthesised.
+  static std::string Wrap(const Node& n, const std::string& text) {
+    return n.kind == Node::kAdd || n.kind == Node::kMul ? "(" + text + ")" : text;
+  }
+
+  std::string Power(int id, int k) {
+    const std::string x = Operand(id, c_.node(id).kind != Node::kLeaf && k > 1);
+    std::string s = x;
+    for (int i = 1; i < k; ++i) s += "*" + x;
+    stats_.flops += k - 1;
+    return s;
+  }
+
+  std::string Text(const Node& n) {
+    std::string s;
+    switch (n.kind) {
+      case Node::kLeaf:
+        return n.text;
+      case Node::kAdd: {
+        bool first = true;
+        for (const auto& [c, child] : n.terms) {
+          const std::string x = Operand(child);
+          const numeric a = GiNaC::abs(c);
+          std::string term = a == 1 ? x : DoubleLiteral(a.to_double()) + "*" + x;
+          if (a != 1) ++stats_.flops;
+          if (first)
+            s = (c.is_negative() ? "-" : "") + term;
+          else {
+            s += (c.is_negative() ? " - " : " + ") + term;
+            ++stats_.flops;
+          }
+          first = false;
+        }
+        if (!n.constant.is_zero()) {
+          s += (n.constant.is_negative() ? " - " : " + ") + DoubleLiteral(GiNaC::abs(n.constant).to_double());
+          ++stats_.flops;
+        }
+        return s;
+      }
+      case Node::kMul: {
+        std::string num, den;
+        for (const auto& [child, k] : n.factors) {
+          std::string& side = k > 0 ? num : den;
+          if (!side.empty()) {
+            side += "*";
+            ++stats_.flops;
+          }
+          side += Power(child, std::abs(k));
+        }
+        if (n.constant != 1) {
+          num = DoubleLiteral(n.constant.to_double()) + (num.empty() ? "" : "*" + num);
+          if (num.find('*') != std::string::npos) ++stats_.flops;
+        }
+        if (den.empty()) return num;
+        ++stats_.flops;
+        const bool compound = den.find('*') != std::string::npos;
+        return (num.empty() ? "1.0" : num) + "/" + (compound ? "(" + den + ")" : den);
+      }
+      case Node::kFunc: {
+        ++stats_.flops;
+        functions_used_.insert(n.text);
+        s = n.text + "(";
+        for (size_t i = 0; i < n.args.size(); ++i) s += (i ? ", " : "") + Operand(n.args[i]);
+        return s + ")";
+      }
+    }
+    return s;
+  }
+
+  const Canonicalizer& c_;
+  std::ostringstream& body_;
+  EmitStats& stats_;
+  std::unordered_map<int, int> uses_;
+  std::unordered_map<int, std::string> name_;
+
+ public:
+  std::set<std::string> functions_used_;
+};
+
+}  // namespace
+
+std::string DoubleLiteral(double v) {
+  char buf[64];
+  if (v == std::floor(v) && std::abs(v) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  // Shortest form that reads back to the same double.
+  for (int p = 1; p <= 17; ++p) {
+    std::snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (std::strtod(buf, nullptr) == v) {
+      s = buf;
+      break;
+    }
+  }
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats_out) {
+  Canonicalizer canon(dag, f.inputs);
+  std::vector<Scaled> outs;
+  for (const auto& e : f.outputs) outs.push_back(canon.Convert(e));
+  EmitStats stats;
+  std::ostringstream body;
+  Printer printer(canon, body, stats);
+  for (const auto& s : outs)
+    if (s.id >= 0) printer.CountUses(s.id);
+  std::ostringstream assign;
+  for (size_t k = 0; k < outs.size(); ++k) {
+    const std::string v = printer.Value(outs[k]);
+    body << "  " << f.outputs_array << "[" << k << "] = " << v << ";\n";
+  }
+  std::ostringstream out;
+  out << "// " << f.doc << "\n";
+  out << "template <typename Scalar>\n";
+  out << "RLFJ_GENERATED_NOINLINE void " << f.name << "(";
+  for (size_t i = 0; i < f.args.size(); ++i)
+    out << (i ? ", " : "") << (f.args[i] == f.outputs_array ? "Scalar* " : "const Scalar* ") << f.args[i];
+  out << ") {\n";
+  // std:: overloads for double and std::complex; ceres::Jet's are found by ADL.
+  for (const auto& fn : printer.functions_used_) out << "  using std::" << fn << ";\n";
+  for (const auto& a : f.args)
+    if (a != f.outputs_array) out << "  (void)" << a << ";\n";
+  out << body.str() << "}\n";
+  if (stats_out) *stats_out = stats;
+  return out.str();
+}
+
+}  // namespace rlfj

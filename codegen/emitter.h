@@ -1,0 +1,44 @@
+#ifndef RLFJ_CODEGEN_EMITTER_H_
+#define RLFJ_CODEGEN_EMITTER_H_
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "codegen/dag.h"
+
+namespace rlfj {
+
+// One straight-line C++ function to emit from DAG expressions.
+struct EmitFunction {
+  std::string name;
+  std::string doc;                // one-line comment above the function
+  std::vector<std::string> args;  // pointer parameter names, in order; those in
+                                  // `outputs_array` are written, the rest read
+  std::string outputs_array;      // name of the output parameter
+  std::vector<std::pair<GiNaC::symbol, std::string>> inputs;  // symbol -> C++ access, e.g. q[0]
+  std::vector<GiNaC::ex> outputs;  // outputs_array[k] = outputs[k]
+};
+
+struct EmitStats {
+  size_t temporaries = 0;
+  size_t flops = 0;  // +, −, ×, ÷ and elementary-function calls after CSE
+};
+
+// Emits `f` as a function template over Scalar. Each expression is first
+// brought to a canonical form of the emitter's own — operands ordered by a
+// structural key that does not involve GiNaC's address-seeded hashes, the sign
+// of every sum fixed so its leading term is positive, numeric factors pulled
+// out — and common subexpressions across all outputs are shared. The text is
+// therefore a function of the mathematics only, identical on every run.
+std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats);
+
+// Formats a double so that it reads back exactly and always looks like a
+// floating-point literal ("2.0", "0.10000000000000001").
+std::string DoubleLiteral(double v);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_CODEGEN_EMITTER_H_

@@ -1,0 +1,46 @@
+# Every generated/<robot>/model.hpp becomes one translation unit that registers
+# the robot; a new robot is picked up on the next build (CONFIGURE_DEPENDS).
+file(GLOB RLFJ_GENERATED_MODELS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/generated/*/model.hpp)
+set(RLFJ_ROBOT_NAMES "")
+set(RLFJ_ROBOT_SOURCES "")
+set(RLFJ_REGISTRY_DIR ${CMAKE_CURRENT_BINARY_DIR}/registry)
+foreach(header ${RLFJ_GENERATED_MODELS})
+  get_filename_component(dir ${header} DIRECTORY)
+  get_filename_component(robot ${dir} NAME)
+  list(APPEND RLFJ_ROBOT_NAMES ${robot})
+  set(src ${RLFJ_REGISTRY_DIR}/robot_${robot}.cc)
+  file(CONFIGURE OUTPUT ${src} CONTENT
+"#include \"generated/${robot}/model.hpp\"
+#include \"runtime/robot_model.h\"
+namespace rlfj::registry {
+RobotModel Make_${robot}() { return RLFJ_ROBOT_MODEL(${robot}); }
+}  // namespace rlfj::registry
+")
+  list(APPEND RLFJ_ROBOT_SOURCES ${src})
+endforeach()
+set(decls "")
+set(calls "")
+foreach(robot ${RLFJ_ROBOT_NAMES})
+  string(APPEND decls "RobotModel Make_${robot}();\n")
+  string(APPEND calls "  v.push_back(Make_${robot}());\n")
+endforeach()
+file(CONFIGURE OUTPUT ${RLFJ_REGISTRY_DIR}/runtime/robot_registry_list.h CONTENT
+"#pragma once
+#include <vector>
+#include \"runtime/robot_model.h\"
+namespace rlfj::registry {
+${decls}inline std::vector<RobotModel> MakeAllRobots() {
+  std::vector<RobotModel> v;
+${calls}  return v;
+}
+}  // namespace rlfj::registry
+")
+# Large generated headers: -O2 compiles several times faster than -O3 at the same speed (DESIGN.md).
+set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O2")
+
+add_library(rlfj_robots robot_registry.cc ${RLFJ_ROBOT_SOURCES})
+target_include_directories(rlfj_robots PUBLIC ${RLFJ_SOURCE_ROOT} PRIVATE ${RLFJ_REGISTRY_DIR})
+set_property(GLOBAL PROPERTY RLFJ_ROBOT_NAMES "${RLFJ_ROBOT_NAMES}")
+
+add_library(rlfj_runtime INTERFACE)
+target_link_libraries(rlfj_runtime INTERFACE rlfj_robots Eigen3::Eigen)

@@ -1,0 +1,101 @@
+#ifndef RLFJ_RUNTIME_ROBOT_MODEL_H_
+#define RLFJ_RUNTIME_ROBOT_MODEL_H_
+
+#include <complex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rlfj {
+
+// Pointers to one robot's generated model functions (generated/<robot>/model.hpp)
+// for one Scalar type. All matrices are row-major; see model.hpp for each
+// function's meaning.
+template <typename Scalar>
+struct ModelFunctions {
+  void (*mass_matrix)(const Scalar* q, const Scalar* theta, Scalar* M) = nullptr;
+  void (*coriolis_matrix)(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* V_m) = nullptr;
+  void (*gravity)(const Scalar* q, const Scalar* theta, Scalar* G) = nullptr;
+  void (*coriolis_gravity)(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* h) = nullptr;
+  void (*friction)(const Scalar* qd, const Scalar* theta, Scalar* f) = nullptr;
+  void (*inverse_dynamics)(const Scalar* q, const Scalar* qd, const Scalar* qdd, const Scalar* theta,
+                           Scalar* tau) = nullptr;
+  void (*regressor)(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* Y) = nullptr;
+  void (*regressor_dot)(const Scalar* q, const Scalar* qd, const Scalar* qdd, const Scalar* q3d,
+                        Scalar* Y_dot) = nullptr;
+  void (*regressor_ddot)(const Scalar* q, const Scalar* qd, const Scalar* qdd, const Scalar* q3d,
+                         const Scalar* q4d, Scalar* Y_ddot) = nullptr;
+  void (*base_parameters)(const Scalar* theta, Scalar* theta_b) = nullptr;
+  // Only for descriptions that carry a printed V_m (for comparison).
+  void (*printed_coriolis_matrix)(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* V_m) = nullptr;
+};
+
+// A generated robot as seen at run time: sizes, names, true values from its
+// description, and its model functions for double and std::complex<double>
+// (complex-step derivatives).
+struct RobotModel {
+  std::string name;
+  std::string source_hash;
+  int dof = 0;
+  int num_params = 0;       // p, size of θ
+  int num_base_params = 0;  // p_b, size of θ_b
+  std::vector<std::string> joint_names, param_names, base_param_names;
+  std::vector<double> theta_true;
+  std::vector<double> J, B, K_m;  // actuator diagonals, eq. (1)
+  double J_bar = 0, K_m_bar = 0;  // Assumption 2
+  ModelFunctions<double> f;
+  ModelFunctions<std::complex<double>> c;
+};
+
+// Every robot found in generated/ when the project was configured.
+const std::vector<RobotModel>& Robots();
+
+// The robot called `name`; throws std::invalid_argument listing the known
+// robots when there is none.
+const RobotModel& FindRobot(std::string_view name);
+
+}  // namespace rlfj
+
+// Builds a RobotModel from the namespace rlfj::generated::ROBOT of a generated
+// model.hpp. Used by the registry that CMake writes for each generated robot.
+#define RLFJ_MODEL_FUNCTIONS(ns, T)                                                          \
+  [] {                                                                                        \
+    ::rlfj::ModelFunctions<T> fn;                                                             \
+    fn.mass_matrix = &ns::mass_matrix<T>;                                                     \
+    fn.coriolis_matrix = &ns::coriolis_matrix<T>;                                             \
+    fn.gravity = &ns::gravity<T>;                                                             \
+    fn.coriolis_gravity = &ns::coriolis_gravity<T>;                                           \
+    fn.friction = &ns::friction<T>;                                                           \
+    fn.inverse_dynamics = &ns::inverse_dynamics<T>;                                           \
+    fn.regressor = &ns::regressor<T>;                                                         \
+    fn.regressor_dot = &ns::regressor_dot<T>;                                                 \
+    fn.regressor_ddot = &ns::regressor_ddot<T>;                                               \
+    fn.base_parameters = &ns::base_parameters<T>;                                             \
+    fn.printed_coriolis_matrix = ns::kPrintedCoriolisMatrix<T>;                              \
+    return fn;                                                                                \
+  }()
+
+#define RLFJ_ROBOT_MODEL(robot)                                                                       \
+  [] {                                                                                                \
+    namespace g = ::rlfj::generated::robot;                                                           \
+    ::rlfj::RobotModel m;                                                                             \
+    m.name = g::kName;                                                                                \
+    m.source_hash = g::kSourceHash;                                                                   \
+    m.dof = g::kDof;                                                                                  \
+    m.num_params = g::kNumParams;                                                                     \
+    m.num_base_params = g::kNumBaseParams;                                                            \
+    m.joint_names.assign(std::begin(g::kJointNames), std::end(g::kJointNames));                       \
+    m.param_names.assign(std::begin(g::kParamNames), std::end(g::kParamNames));                       \
+    m.base_param_names.assign(std::begin(g::kBaseParamNames), std::end(g::kBaseParamNames));          \
+    m.theta_true.assign(std::begin(g::kThetaTrue), std::end(g::kThetaTrue));                          \
+    m.J.assign(std::begin(g::kJ), std::end(g::kJ));                                                   \
+    m.B.assign(std::begin(g::kB), std::end(g::kB));                                                   \
+    m.K_m.assign(std::begin(g::kK_m), std::end(g::kK_m));                                             \
+    m.J_bar = g::kJ_bar;                                                                              \
+    m.K_m_bar = g::kK_m_bar;                                                                          \
+    m.f = RLFJ_MODEL_FUNCTIONS(g, double);                                                            \
+    m.c = RLFJ_MODEL_FUNCTIONS(g, std::complex<double>);                                              \
+    return m;                                                                                         \
+  }()
+
+#endif  // RLFJ_RUNTIME_ROBOT_MODEL_H_

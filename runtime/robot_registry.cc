@@ -1,0 +1,27 @@
+#include <algorithm>
+#include <stdexcept>
+
+#include "runtime/robot_model.h"
+#include "runtime/robot_registry_list.h"
+
+namespace rlfj {
+
+const std::vector<RobotModel>& Robots() {
+  static const std::vector<RobotModel> robots = [] {
+    std::vector<RobotModel> v = registry::MakeAllRobots();
+    std::sort(v.begin(), v.end(), [](const RobotModel& a, const RobotModel& b) { return a.name < b.name; });
+    return v;
+  }();
+  return robots;
+}
+
+const RobotModel& FindRobot(std::string_view name) {
+  for (const auto& r : Robots())
+    if (r.name == name) return r;
+  std::string known;
+  for (const auto& r : Robots()) known += (known.empty() ? "" : ", ") + r.name;
+  throw std::invalid_argument("unknown robot '" + std::string(name) + "' (generated robots: " + known +
+                              "; run 'rlfj codegen robots/" + std::string(name) + ".yaml' and rebuild)");
+}
+
+}  // namespace rlfj
