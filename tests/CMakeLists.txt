@@ -1,1 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# rlfj_add_test(NAME SOURCES ... LIBS ...): one GoogleTest executable per unit.
+# Tests run from the source root so that robots/, scenarios/ and generated/
+# resolve as in the README.
+function(rlfj_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${RLFJ_SOURCE_ROOT})
+  target_compile_definitions(${name} PRIVATE
+    RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}"
+    RLFJ_CODEGEN_EXE="$<TARGET_FILE:rlfj-codegen>"
+    RLFJ_EXE="$<TARGET_FILE:rlfj>")
+  add_dependencies(${name} rlfj-codegen rlfj)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${RLFJ_SOURCE_ROOT} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+endfunction()
+
+rlfj_add_test(model_checks_test SOURCES model_checks_test.cc LIBS rlfj_verify rlfj_runtime)
+rlfj_add_test(codegen_determinism_test SOURCES codegen_determinism_test.cc LIBS rlfj_codegen)
+find_package(Ceres REQUIRED)
+rlfj_add_test(emitter_test SOURCES emitter_test.cc LIBS rlfj_codegen rlfj_runtime Ceres::ceres)
