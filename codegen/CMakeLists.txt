@@ -3,7 +3,8 @@ add_library(rlfj_codegen
   dag.cc
   description.cc
   emitter.cc
-  model.cc)
+  model.cc
+  psfb.cc)
 target_include_directories(rlfj_codegen PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_codegen
   PUBLIC PkgConfig::GINAC

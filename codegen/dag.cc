@@ -85,6 +85,25 @@ GiNaC::ex Dag::Derivative(const GiNaC::ex& e, Direction& dir) {
   return Add(sum);
 }
 
+GiNaC::ex Dag::Substitute(const GiNaC::ex& e, const GiNaC::exmap& subs, std::map<size_t, GiNaC::ex>& memo) {
+  GiNaC::exmap m;
+  for (const GiNaC::symbol& s : SymbolsOf(e)) {
+    if (IsNode(s)) {
+      const size_t i = Index(s);
+      auto it = memo.find(i);
+      if (it == memo.end()) {
+        const GiNaC::ex def = definitions_[i];  // a copy: Add() grows definitions_
+        const GiNaC::ex replaced = Substitute(def, subs, memo);
+        it = memo.emplace(i, replaced.is_equal(def) ? GiNaC::ex(s) : Add(replaced)).first;
+      }
+      if (!it->second.is_equal(s)) m[s] = it->second;
+    } else if (auto it = subs.find(s); it != subs.end()) {
+      m[s] = it->second;
+    }
+  }
+  return m.empty() ? e : e.subs(m, GiNaC::subs_options::no_pattern);
+}
+
 std::vector<size_t> Dag::Reachable(const std::vector<GiNaC::ex>& roots) const {
   std::vector<char> mark(symbols_.size(), 0);
   std::vector<size_t> stack;

@@ -51,6 +51,18 @@ class Dag {
   // node for nodes. The result is added to the DAG.
   GiNaC::ex Derivative(const GiNaC::ex& e, Direction& dir);
 
+  // `e` with the inputs in `subs` replaced (e.g. q -> q_d to evaluate the
+  // regressor at the desired trajectory). Nodes that depend on a replaced
+  // input are rebuilt as new nodes, the rest are shared; `memo` caches the
+  // rebuilt nodes across calls with the same `subs`.
+  GiNaC::ex Substitute(const GiNaC::ex& e, const GiNaC::exmap& subs, std::map<size_t, GiNaC::ex>& memo);
+
+  // Records that node `node` has derivative `value` along `dir` (used after
+  // proving a derivative equal to `value`, e.g. an exact cancellation).
+  void SetDerivative(Direction& dir, const GiNaC::ex& node, const GiNaC::ex& value) const {
+    dir.node_cache_[Index(node)] = value;
+  }
+
   // Symbols of `e` in a deterministic order: nodes by index, then inputs by name.
   std::vector<GiNaC::symbol> SymbolsOf(const GiNaC::ex& e) const;
 

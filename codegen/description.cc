@@ -142,7 +142,8 @@ std::vector<std::vector<SourcedExpr>> ReadMatrix(const Reader& r, const YAML::No
 
 void ReadExplicit(const Reader& r, const YAML::Node& root, PlantDescription& d) {
   r.CheckKeys(root, "", {"name", "description", "form", "joints", "parameters", "mass_matrix",
-                         "potential_energy", "friction", "printed_coriolis_matrix", "actuators"});
+                         "potential_energy", "friction", "printed_coriolis_matrix", "actuators",
+                         "controllers"});
   const YAML::Node joints = r.Require(root, "", "joints");
   if (!joints.IsSequence() || joints.size() == 0) r.Fail(joints, "joints", "expected a non-empty list of joint names");
   for (size_t i = 0; i < joints.size(); ++i) d.joint_names.push_back(r.String(joints[i], Reader::Index("joints", i)));
@@ -195,7 +196,8 @@ void ReadExplicit(const Reader& r, const YAML::Node& root, PlantDescription& d) 
 }
 
 void ReadSerialChain(const Reader& r, const YAML::Node& root, PlantDescription& d) {
-  r.CheckKeys(root, "", {"name", "description", "form", "convention", "gravity", "links", "actuators"});
+  r.CheckKeys(root, "", {"name", "description", "form", "convention", "gravity", "links", "actuators",
+                         "controllers"});
   const std::string conv = r.String(r.Require(root, "", "convention"), "convention");
   if (conv == "standard")
     d.convention = DhConvention::kStandard;
@@ -343,6 +345,16 @@ PlantDescription LoadDescription(const std::string& path) {
       r.Fail(root["form"], "form", "expected 'explicit' or 'serial_chain', got '" + form + "'");
     }
     ReadActuators(r, root, d);
+    if (const YAML::Node c = root["controllers"]) {
+      if (!c.IsSequence()) r.Fail(c, "controllers", "expected a list of controller names, e.g. [psfb]");
+      for (size_t i = 0; i < c.size(); ++i) {
+        const std::string name = r.String(c[i], Reader::Index("controllers", i));
+        if (name != "psfb") r.Fail(c[i], Reader::Index("controllers", i), "unknown controller '" + name + "' (known: psfb)");
+        d.controllers.push_back(name);
+      }
+    } else if (d.dof() <= 3) {
+      d.controllers = {"psfb"};
+    }
   } catch (const YAML::Exception& e) {
     throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid value: " + e.msg);
   }

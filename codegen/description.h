@@ -74,6 +74,10 @@ struct PlantDescription {
 
   ActuatorData actuators;
 
+  // Controllers to derive and emit (key `controllers`); "psfb" by default for
+  // up to three joints, none for more (the controller's size grows steeply).
+  std::vector<std::string> controllers;
+
   int dof() const { return static_cast<int>(joint_names.size()); }
   std::vector<double> theta_values() const;
 };

@@ -400,29 +400,47 @@ std::string DoubleLiteral(double v) {
 
 std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats_out) {
   Canonicalizer canon(dag, f.inputs);
-  std::vector<Scaled> outs;
-  for (const auto& e : f.outputs) outs.push_back(canon.Convert(e));
+  std::vector<Scaled> guards;
+  for (const auto& g : f.guards) guards.push_back(canon.Convert(g));
+  std::vector<std::vector<Scaled>> outs;
+  for (const auto& o : f.outputs) {
+    outs.emplace_back();
+    for (const auto& e : o.values) outs.back().push_back(canon.Convert(e));
+  }
   EmitStats stats;
   std::ostringstream body;
   Printer printer(canon, body, stats);
-  for (const auto& s : outs)
-    if (s.id >= 0) printer.CountUses(s.id);
-  std::ostringstream assign;
-  for (size_t k = 0; k < outs.size(); ++k) {
-    const std::string v = printer.Value(outs[k]);
-    body << "  " << f.outputs_array << "[" << k << "] = " << v << ";\n";
+  for (const auto& g : guards)
+    if (g.id >= 0) printer.CountUses(g.id);
+  for (const auto& o : outs)
+    for (const auto& s : o)
+      if (s.id >= 0) printer.CountUses(s.id);
+  for (size_t k = 0; k < guards.size(); ++k) {
+    const std::string v = printer.Value(guards[k]);
+    body << "  if (!detail::InOpenUnitInterval(" << v << ")) return " << k + 1 << ";\n";
   }
+  for (size_t a = 0; a < outs.size(); ++a)
+    for (size_t k = 0; k < outs[a].size(); ++k) {
+      const std::string v = printer.Value(outs[a][k]);  // may emit temporaries first
+      body << "  " << f.outputs[a].name << "[" << k << "] = " << v << ";\n";
+    }
+  if (!guards.empty()) body << "  return 0;\n";
+  auto is_output = [&](const std::string& arg) {
+    for (const auto& o : f.outputs)
+      if (o.name == arg) return true;
+    return false;
+  };
   std::ostringstream out;
   out << "// " << f.doc << "\n";
   out << "template <typename Scalar>\n";
-  out << "RLFJ_GENERATED_NOINLINE void " << f.name << "(";
+  out << "RLFJ_GENERATED_NOINLINE " << (guards.empty() ? "void " : "int ") << f.name << "(";
   for (size_t i = 0; i < f.args.size(); ++i)
-    out << (i ? ", " : "") << (f.args[i] == f.outputs_array ? "Scalar* " : "const Scalar* ") << f.args[i];
+    out << (i ? ", " : "") << (is_output(f.args[i]) ? "Scalar* " : "const Scalar* ") << f.args[i];
   out << ") {\n";
   // std:: overloads for double and std::complex; ceres::Jet's are found by ADL.
   for (const auto& fn : printer.functions_used_) out << "  using std::" << fn << ";\n";
   for (const auto& a : f.args)
-    if (a != f.outputs_array) out << "  (void)" << a << ";\n";
+    if (!is_output(a)) out << "  (void)" << a << ";\n";
   out << body.str() << "}\n";
   if (stats_out) *stats_out = stats;
   return out.str();

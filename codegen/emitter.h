@@ -11,15 +11,24 @@
 
 namespace rlfj {
 
+// An output parameter of an emitted function: name[k] = values[k].
+struct OutputArray {
+  std::string name;
+  std::vector<GiNaC::ex> values;
+};
+
 // One straight-line C++ function to emit from DAG expressions.
 struct EmitFunction {
   std::string name;
   std::string doc;                // one-line comment above the function
-  std::vector<std::string> args;  // pointer parameter names, in order; those in
-                                  // `outputs_array` are written, the rest read
-  std::string outputs_array;      // name of the output parameter
+  std::vector<std::string> args;  // pointer parameter names, in order; the
+                                  // ones named in `outputs` are written
   std::vector<std::pair<GiNaC::symbol, std::string>> inputs;  // symbol -> C++ access, e.g. q[0]
-  std::vector<GiNaC::ex> outputs;  // outputs_array[k] = outputs[k]
+  std::vector<OutputArray> outputs;
+  // Values that must lie in (−1, 1) before anything else is computed; the
+  // function then returns int: 0, or k + 1 for the first guard k that fails
+  // (NaN fails too). Without guards it returns void.
+  std::vector<GiNaC::ex> guards;
 };
 
 struct EmitStats {

@@ -1,6 +1,7 @@
 # Every generated/<robot>/model.hpp becomes one translation unit that registers
 # the robot; a new robot is picked up on the next build (CONFIGURE_DEPENDS).
 file(GLOB RLFJ_GENERATED_MODELS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/generated/*/model.hpp)
+file(GLOB RLFJ_GENERATED_CONTROLLERS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/generated/*/psfb.hpp)
 set(RLFJ_ROBOT_NAMES "")
 set(RLFJ_ROBOT_SOURCES "")
 set(RLFJ_REGISTRY_DIR ${CMAKE_CURRENT_BINARY_DIR}/registry)
@@ -9,11 +10,23 @@ foreach(header ${RLFJ_GENERATED_MODELS})
   get_filename_component(robot ${dir} NAME)
   list(APPEND RLFJ_ROBOT_NAMES ${robot})
   set(src ${RLFJ_REGISTRY_DIR}/robot_${robot}.cc)
+  if(EXISTS ${dir}/psfb.hpp)
+    set(psfb_include "#include \"generated/${robot}/psfb.hpp\"")
+    set(psfb_set "  m.psfb = RLFJ_PSFB_INFO(${robot});")
+  else()
+    set(psfb_include "")
+    set(psfb_set "")
+  endif()
   file(CONFIGURE OUTPUT ${src} CONTENT
 "#include \"generated/${robot}/model.hpp\"
+${psfb_include}
 #include \"runtime/robot_model.h\"
 namespace rlfj::registry {
-RobotModel Make_${robot}() { return RLFJ_ROBOT_MODEL(${robot}); }
+RobotModel Make_${robot}() {
+  RobotModel m = RLFJ_ROBOT_MODEL(${robot});
+${psfb_set}
+  return m;
+}
 }  // namespace rlfj::registry
 ")
   list(APPEND RLFJ_ROBOT_SOURCES ${src})
@@ -44,3 +57,4 @@ set_property(GLOBAL PROPERTY RLFJ_ROBOT_NAMES "${RLFJ_ROBOT_NAMES}")
 
 add_library(rlfj_runtime INTERFACE)
 target_link_libraries(rlfj_runtime INTERFACE rlfj_robots Eigen3::Eigen)
+

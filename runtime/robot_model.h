@@ -30,6 +30,38 @@ struct ModelFunctions {
   void (*printed_coriolis_matrix)(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* V_m) = nullptr;
 };
 
+// Pointers to a robot's generated PSFB controller (generated/<robot>/psfb.hpp).
+// derivative and intermediates return 0, or i+1 when the tanh filter output
+// y_i has left (−1, 1).
+template <typename Scalar>
+struct PsfbFunctions {
+  int (*derivative)(const Scalar* qd_jet, const Scalar* q, const Scalar* q_m, const Scalar* x, const Scalar* gains,
+                    Scalar* u, Scalar* x_dot) = nullptr;
+  int (*intermediates)(const Scalar* qd_jet, const Scalar* q, const Scalar* q_m, const Scalar* x,
+                       const Scalar* gains, Scalar* out) = nullptr;
+  void (*initial_state)(const Scalar* qd_jet, const Scalar* q, const Scalar* q_m, const Scalar* gains,
+                        Scalar* x0) = nullptr;
+};
+
+// A contiguous named block of a flat array (states, gains, intermediates).
+struct BlockInfo {
+  std::string name;
+  int offset = 0, rows = 1, cols = 1;
+  int size() const { return rows * cols; }
+};
+
+struct PsfbInfo {
+  bool available = false;
+  int num_states = 0, num_gains = 0, num_intermediates = 0;
+  std::vector<std::string> state_names, gain_names, intermediate_names;
+  std::vector<BlockInfo> state_blocks, gain_blocks, intermediate_blocks;
+  PsfbFunctions<double> f;
+  PsfbFunctions<std::complex<double>> c;
+
+  // The block called `name`; throws std::invalid_argument when there is none.
+  static const BlockInfo& Find(const std::vector<BlockInfo>& blocks, std::string_view name);
+};
+
 // A generated robot as seen at run time: sizes, names, true values from its
 // description, and its model functions for double and std::complex<double>
 // (complex-step derivatives).
@@ -45,6 +77,7 @@ struct RobotModel {
   double J_bar = 0, K_m_bar = 0;  // Assumption 2
   ModelFunctions<double> f;
   ModelFunctions<std::complex<double>> c;
+  PsfbInfo psfb;  // available only when the description asked for it
 };
 
 // Every robot found in generated/ when the project was configured.
@@ -96,6 +129,35 @@ const RobotModel& FindRobot(std::string_view name);
     m.f = RLFJ_MODEL_FUNCTIONS(g, double);                                                            \
     m.c = RLFJ_MODEL_FUNCTIONS(g, std::complex<double>);                                              \
     return m;                                                                                         \
+  }()
+
+#define RLFJ_PSFB_FUNCTIONS(ns, T)            \
+  [] {                                        \
+    ::rlfj::PsfbFunctions<T> fn;              \
+    fn.derivative = &ns::derivative<T>;       \
+    fn.intermediates = &ns::intermediates<T>; \
+    fn.initial_state = &ns::initial_state<T>; \
+    return fn;                                \
+  }()
+
+#define RLFJ_PSFB_INFO(robot)                                                                            \
+  [] {                                                                                                   \
+    namespace g = ::rlfj::generated::robot;                                                              \
+    ::rlfj::PsfbInfo info;                                                                               \
+    info.available = true;                                                                               \
+    info.num_states = g::kNumStates;                                                                     \
+    info.num_gains = g::kNumGains;                                                                       \
+    info.num_intermediates = g::kNumIntermediates;                                                       \
+    info.state_names.assign(std::begin(g::kStateNames), std::end(g::kStateNames));                       \
+    info.gain_names.assign(std::begin(g::kGainNames), std::end(g::kGainNames));                          \
+    info.intermediate_names.assign(std::begin(g::kIntermediateNames), std::end(g::kIntermediateNames));  \
+    for (const auto& b : g::kStateBlocks) info.state_blocks.push_back({b.name, b.offset, b.rows, b.cols}); \
+    for (const auto& b : g::kGainBlocks) info.gain_blocks.push_back({b.name, b.offset, b.rows, b.cols});   \
+    for (const auto& b : g::kIntermediateBlocks)                                                         \
+      info.intermediate_blocks.push_back({b.name, b.offset, b.rows, b.cols});                            \
+    info.f = RLFJ_PSFB_FUNCTIONS(g, double);                                                             \
+    info.c = RLFJ_PSFB_FUNCTIONS(g, std::complex<double>);                                               \
+    return info;                                                                                         \
   }()
 
 #endif  // RLFJ_RUNTIME_ROBOT_MODEL_H_

@@ -24,4 +24,12 @@ const RobotModel& FindRobot(std::string_view name) {
                               "; run 'rlfj codegen robots/" + std::string(name) + ".yaml' and rebuild)");
 }
 
+const BlockInfo& PsfbInfo::Find(const std::vector<BlockInfo>& blocks, std::string_view name) {
+  for (const auto& b : blocks)
+    if (b.name == name) return b;
+  std::string known;
+  for (const auto& b : blocks) known += (known.empty() ? "" : ", ") + b.name;
+  throw std::invalid_argument("no block '" + std::string(name) + "' (known: " + known + ")");
+}
+
 }  // namespace rlfj

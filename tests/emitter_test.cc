@@ -23,7 +23,7 @@ using GiNaC::symbol;
 
 std::string Emit(const ex& e, const std::vector<symbol>& syms) {
   Dag dag;
-  EmitFunction f{"f", "test", {"x", "out"}, "out", {}, {dag.Add(e)}};
+  EmitFunction f{"f", "test", {"x", "out"}, {}, {{"out", {dag.Add(e)}}}, {}};
   for (size_t i = 0; i < syms.size(); ++i) f.inputs.emplace_back(syms[i], "x[" + std::to_string(i) + "]");
   return EmitCpp(dag, f, nullptr);
 }
