@@ -6,5 +6,6 @@ target_link_libraries(rlfj_cli_codegen PUBLIC rlfj_codegen PRIVATE fmt::fmt)
 add_executable(rlfj-codegen bootstrap_main.cc)
 target_link_libraries(rlfj-codegen PRIVATE rlfj_cli_codegen)
 
-add_executable(rlfj main.cc)
+add_executable(rlfj main.cc verify_command.cc)
 target_link_libraries(rlfj PRIVATE rlfj_cli_codegen rlfj_verify rlfj_runtime fmt::fmt)
+

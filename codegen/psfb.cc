@@ -285,6 +285,7 @@ PsfbDerivation Builder::Build() {
   // after expansion), so the cancelled node is not emitted.
   for (int c = 0; c < np; ++c) {
     const ex dphi = dag_.Derivative(Phi[c], drift);
+    RequireImplementable("a", {dphi});  // the drift of Φ̂_v enters a
     if (!dag_.Expand(dphi).expand().is_zero())
       throw std::runtime_error("integration by parts of eq. (30) does not cancel in entry " + std::to_string(c));
     if (dag_.IsNode(Phi[c])) dag_.SetDerivative(drift, Phi[c], 0);

@@ -55,6 +55,8 @@ add_library(rlfj_robots robot_registry.cc ${RLFJ_ROBOT_SOURCES})
 target_include_directories(rlfj_robots PUBLIC ${RLFJ_SOURCE_ROOT} PRIVATE ${RLFJ_REGISTRY_DIR})
 set_property(GLOBAL PROPERTY RLFJ_ROBOT_NAMES "${RLFJ_ROBOT_NAMES}")
 
-add_library(rlfj_runtime INTERFACE)
-target_link_libraries(rlfj_runtime INTERFACE rlfj_robots Eigen3::Eigen)
+# The generated controllers as rlfj::Controller, and their gains.
+add_library(rlfj_runtime psfb_controller.cc psfb_gains.cc)
+target_include_directories(rlfj_runtime PUBLIC ${RLFJ_SOURCE_ROOT})
+target_link_libraries(rlfj_runtime PUBLIC rlfj_robots Eigen3::Eigen)
 

@@ -41,7 +41,11 @@ TEST_P(ShippedDescription, RegeneratesByteIdenticallyInSeparateProcesses) {
                             (tmp / run / robot).string() + " > /dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
-  for (const char* file : {"model.hpp", "meta.json"}) {
+  for (const char* file : {"model.hpp", "psfb.hpp", "meta.json"}) {
+    if (!fs::exists(root / "generated" / robot / file)) {
+      EXPECT_FALSE(fs::exists(tmp / "a" / robot / file)) << file;
+      continue;
+    }
     const std::string a = Slurp(tmp / "a" / robot / file), b = Slurp(tmp / "b" / robot / file);
     const std::string shipped = Slurp(root / "generated" / robot / file);
     ASSERT_FALSE(a.empty()) << file;
@@ -55,7 +59,7 @@ TEST_P(ShippedDescription, RegeneratesByteIdenticallyInSeparateProcesses) {
   fs::remove_all(tmp);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, ShippedDescription, ::testing::Values("imi2", "imi2_printed", "spong1", "puma560"),
+INSTANTIATE_TEST_SUITE_P(Robots, ShippedDescription, ::testing::Values("imi2", "imi2_printed", "spong1", "puma560", "planar3"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(Codegen, HeaderSaysDoNotEditAndCarriesTheSourceHash) {

@@ -126,7 +126,8 @@ TEST_P(GeneratedVsGinac, AgreeTo1e13Relative) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, GeneratedVsGinac,
                          ::testing::Values(std::pair{"imi2", 100}, std::pair{"imi2_printed", 100},
-                                           std::pair{"spong1", 100}, std::pair{"puma560", 100}),
+                                           std::pair{"spong1", 100}, std::pair{"puma560", 100},
+                                           std::pair{"planar3", 100}),
                          [](const auto& info) { return std::string(info.param.first); });
 
 // The same template instantiated for ceres::Jet: its derivative of M along a

@@ -21,7 +21,7 @@ TEST_P(ShippedRobot, AllModelChecksPass) {
   for (const auto& c : report.checks) EXPECT_EQ(c.points, 100) << c.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, ShippedRobot, ::testing::Values("imi2", "spong1", "puma560"),
+INSTANTIATE_TEST_SUITE_P(Robots, ShippedRobot, ::testing::Values("imi2", "spong1", "puma560", "planar3"),
                          [](const auto& info) { return std::string(info.param); });
 
 // Section 6 of the paper, with the corrected M12 = 0.43 + 0.10 c2.
