@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/codegen_command.h"
+#include "cli/eval_command.h"
 #include "cli/run_guarded.h"
 #include "cli/verify_command.h"
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   const std::function<int()> commands[] = {
       rlfj::cli::AddCodegenCommand(app),
       rlfj::cli::AddVerifyCommand(app),
+      rlfj::cli::AddEvalCommand(app),
   };
   CLI11_PARSE(app, argc, argv);
   return rlfj::cli::RunGuarded([&]() -> int {

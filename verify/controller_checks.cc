@@ -7,69 +7,13 @@
 
 #include "codegen/uniform.h"
 #include "runtime/psfb_gains.h"
+#include "verify/closed_loop.h"
 
 namespace rlfj {
 namespace {
 
 using Cplx = std::complex<double>;
 constexpr double kComplexStep = 1e-30;
-
-template <typename S>
-struct Eval {
-  std::vector<S> inter, u, x_dot;
-  std::vector<S> q_ddot, q_m_ddot;
-  int status = 0;
-};
-
-// Closed-loop quantities at one (possibly complex-perturbed) point.
-template <typename S>
-class ClosedLoop {
- public:
-  explicit ClosedLoop(const RobotModel& r) : r_(r), n_(r.dof) {}
-
-  Eval<S> operator()(const std::vector<S>& q, const std::vector<S>& qdot, const std::vector<S>& qm,
-                     const std::vector<S>& qmdot, const std::vector<S>& x, const std::vector<S>& jet,
-                     const std::vector<S>& gains) const {
-    const auto& psfb = Fns();
-    Eval<S> ev;
-    ev.inter.resize(r_.psfb.num_intermediates);
-    ev.u.resize(n_);
-    ev.x_dot.resize(r_.psfb.num_states);
-    ev.status = psfb.intermediates(jet.data(), q.data(), qm.data(), x.data(), gains.data(), ev.inter.data());
-    if (ev.status) return ev;
-    ev.status = psfb.derivative(jet.data(), q.data(), qm.data(), x.data(), gains.data(), ev.u.data(), ev.x_dot.data());
-    // Plant, eq. (1).
-    std::vector<S> theta(r_.theta_true.begin(), r_.theta_true.end()), M(n_ * n_), h(n_), f(n_);
-    const auto& mf = Model();
-    mf.mass_matrix(q.data(), theta.data(), M.data());
-    mf.coriolis_gravity(q.data(), qdot.data(), theta.data(), h.data());
-    mf.friction(qdot.data(), theta.data(), f.data());
-    using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
-    using Vec = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-    Mat Mm(n_, n_);
-    Vec rhs(n_);
-    ev.q_m_ddot.resize(n_);
-    for (int i = 0; i < n_; ++i) {
-      for (int j = 0; j < n_; ++j) Mm(i, j) = M[i * n_ + j];
-      const S spring = r_.K_m[i] * (qm[i] - q[i]);
-      rhs[i] = spring - h[i] - f[i];
-      ev.q_m_ddot[i] = (ev.u[i] - r_.B[i] * qmdot[i] - spring) / r_.J[i];
-    }
-    const Vec qdd = Mm.partialPivLu().solve(rhs);
-    ev.q_ddot.assign(qdd.data(), qdd.data() + n_);
-    return ev;
-  }
-
- private:
-  const PsfbFunctions<S>& Fns() const {
-    if constexpr (std::is_same_v<S, double>) return r_.psfb.f; else return r_.psfb.c;
-  }
-  const ModelFunctions<S>& Model() const {
-    if constexpr (std::is_same_v<S, double>) return r_.f; else return r_.c;
-  }
-  const RobotModel& r_;
-  int n_;
-};
 
 // Residual relative to the largest of both sides and of `terms`, the largest
 // summand of the identity: where big terms cancel (J⁻¹u in r̃̇, say), rounding
@@ -152,7 +96,7 @@ VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOpti
   std::vector<double> cs[kCount], fd[kCount], ylth, upd_L, upd_f, v02;
 
   for (const ClosedLoopPoint& pt : pts) {
-    const Eval<double> ev = loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, {pt.jet.begin(), pt.jet.begin() + 5 * n},
+    const ClosedLoopEval<double> ev = loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, {pt.jet.begin(), pt.jet.begin() + 5 * n},
                                  pt.gains);
     if (ev.status) throw std::runtime_error("controller check: tanh filter out of its domain at a check point");
     const auto& g = pt.gains;
@@ -201,7 +145,7 @@ VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOpti
       };
       if (complex_step) {
         auto [q, qd, qm, qmdot, x, jet, gc] = shifted(kComplexStep, true);
-        const Eval<Cplx> c = cloop(q, qd, qm, qmdot, x, jet, gc);
+        const ClosedLoopEval<Cplx> c = cloop(q, qd, qm, qmdot, x, jet, gc);
         for (size_t k = 0; k < I.size(); ++k) dI[k] = c.inter[k].imag() / kComplexStep;
         const auto r = rt_of(qm, qmdot, x);
         for (int k = 0; k < 2 * n; ++k) drt[k] = r[k].imag() / kComplexStep;
@@ -210,7 +154,7 @@ VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOpti
         const double weights[4] = {1.0 / 12, -8.0 / 12, 8.0 / 12, -1.0 / 12}, steps[4] = {-2, -1, 1, 2};
         for (int j = 0; j < 4; ++j) {
           auto [q, qd, qm, qmdot, x, jet, gc] = shifted(steps[j] * h, false);
-          const Eval<Cplx> c = cloop(q, qd, qm, qmdot, x, jet, gc);
+          const ClosedLoopEval<Cplx> c = cloop(q, qd, qm, qmdot, x, jet, gc);
           for (size_t k = 0; k < I.size(); ++k) dI[k] += weights[j] * c.inter[k].real() / h;
           const auto r = rt_of(qm, qmdot, x);
           for (int k = 0; k < 2 * n; ++k) drt[k] += weights[j] * r[k].real() / h;

@@ -1,0 +1,70 @@
+// rlfj verify gains: condition (79) and the linearised closed loop, on the
+// paper's Table II gains (scenarios/paper_imi2.yaml).
+#include "verify/gain_analysis.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "runtime/psfb_gains.h"
+
+namespace rlfj {
+namespace {
+
+PsfbGainMap TableII() {
+  return {{"k", {3.05, 1.625}}, {"Psi", {1.3, 1.85}}, {"k_L", {40, 7}},       {"k_m", {67, 40}},
+          {"alpha1", {1.7}},     {"alpha2", {0.6}},     {"alpha3", {1.25}},    {"k_f1", {1}},
+          {"k_f2", {5}},         {"k_n2", {0.0015}},    {"k_n3", {1e-6}},      {"k_n4", {5e-6}},
+          {"k_n5", {7.5e-5}},    {"k_n6", {1e-4}},      {"Gamma", {0.19, 0.04, 0.001, 0.31, 0, 0.10, 0, 0, 0, 0}},
+          {"Gamma_L", {3.1, 6.4, 6.4, 0, 55, 25}},     {"Gamma_f", {0.0005, 1e-5, 0.06, 1e-6, 5e-5, 1e-6}}};
+}
+
+TEST(Condition79, TableIIViolatesItByOrdersOfMagnitude) {
+  const RobotModel& r = FindRobot("imi2");
+  const GainCondition c = EvaluateCondition79(r, PackPsfbGains(r, TableII()));
+  // By hand: min{18·1.7·1.3, 18·1.25·1.3, 0.6, 1, 7, 40} = 0.6 and
+  // 1/0.0015 + 1e6 + 2e5 + 1/7.5e-5 + 1e4 = 1 224 000.
+  EXPECT_DOUBLE_EQ(c.lhs, 0.6);
+  EXPECT_NEAR(c.rhs_lower_bound, 1224000.0, 1e-6);
+  EXPECT_TRUE(c.violated);
+}
+
+TEST(Condition79, GenerousDampingGainsSatisfyTheKnownTerms) {
+  const RobotModel& r = FindRobot("imi2");
+  PsfbGainMap g = TableII();
+  for (const char* kn : {"k_n2", "k_n3", "k_n4", "k_n5", "k_n6"}) g[kn] = {100.0};  // Σ 1/k_ni = 0.05 < 0.6
+  EXPECT_FALSE(EvaluateCondition79(r, PackPsfbGains(r, g)).violated);
+}
+
+TEST(Linearisation, ContainsTheFilterModesAndTheUnstableModeOfTheIndependentStudy) {
+  const RobotModel& r = FindRobot("imi2");
+  const std::vector<double> gains = PackPsfbGains(r, TableII());
+  const Linearisation lin = LineariseClosedLoop(r, RestPoint(r, gains, {0.0, 0.0}));
+  EXPECT_EQ(lin.size, 4 * 2 + r.psfb.num_states);
+  EXPECT_LT(lin.equilibrium_residual, 1e-12);  // G = 0: the rest point is an equilibrium
+  // r̃̇ = A0 r̃ (49) is an autonomous subsystem: the roots of s² + k_f1 s + k_f2,
+  // −1/2 ± j√19/2, are eigenvalues of the closed loop, at least once per joint
+  // (other filter combinations the controller does not feed back add copies).
+  const std::complex<double> filter(-0.5, std::sqrt(19.0) / 2);
+  int found = 0;
+  for (const auto& l : lin.eigenvalues) found += std::abs(l - filter) < 1e-6;
+  EXPECT_GE(found, 2);
+  // DESIGN.md: an independent implementation found a mode near 1.8 ± 20.3j rad/s.
+  bool unstable_near = false;
+  for (const auto& l : lin.eigenvalues) unstable_near |= std::abs(l - std::complex<double>(1.8, 20.3)) < 0.1;
+  EXPECT_TRUE(unstable_near);
+  EXPECT_GT(lin.eigenvalues.front().real(), 0);
+}
+
+TEST(Linearisation, RestPointWithGravityIsAtTheStaticDeflection) {
+  const RobotModel& r = FindRobot("spong1");
+  PsfbGainMap g = {{"k", {2}},      {"Psi", {1}},   {"k_L", {10}},  {"k_m", {10}},  {"alpha1", {1}},
+                   {"alpha2", {1}}, {"alpha3", {1}}, {"k_f1", {2}}, {"k_f2", {4}},  {"k_n2", {1e-3}},
+                   {"k_n3", {1e-3}}, {"k_n4", {1e-3}}, {"k_n5", {1e-3}}, {"k_n6", {1e-3}}, {"Gamma", {0}},
+                   {"Gamma_L", {0}}, {"Gamma_f", {0}}};
+  const ClosedLoopPoint pt = RestPoint(r, PackPsfbGains(r, g), {0.5});
+  EXPECT_NEAR(pt.q_m[0] - pt.q[0], 10.0 * std::sin(0.5) / 100.0, 1e-15);  // K_m (q_m − q) = m g l sin q
+}
+
+}  // namespace
+}  // namespace rlfj

@@ -1,0 +1,169 @@
+#include "verify/gain_analysis.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+#include <stdexcept>
+
+#include "verify/closed_loop.h"
+
+namespace rlfj {
+namespace {
+
+using Cplx = std::complex<double>;
+
+double Gain(const RobotModel& r, const std::vector<double>& g, const char* name, int k = 0) {
+  return g[PsfbInfo::Find(r.psfb.gain_blocks, name).offset + k];
+}
+
+double MinGain(const RobotModel& r, const std::vector<double>& g, const char* name) {
+  const BlockInfo& b = PsfbInfo::Find(r.psfb.gain_blocks, name);
+  return *std::min_element(g.begin() + b.offset, g.begin() + b.offset + b.size());
+}
+
+// Ẋ = (q̇, q̈, q̇_m, q̈_m, ẋ) for X = (q, q̇, q_m, q̇_m, x).
+template <typename S>
+std::vector<S> Flow(const RobotModel& r, const std::vector<S>& X, const std::vector<S>& jet,
+                    const std::vector<S>& gains, int* status) {
+  const int n = r.dof;
+  auto part = [&](int from, int size) { return std::vector<S>(X.begin() + from, X.begin() + from + size); };
+  const ClosedLoopEval<S> ev =
+      ClosedLoop<S>(r)(part(0, n), part(n, n), part(2 * n, n), part(3 * n, n), part(4 * n, r.psfb.num_states), jet, gains);
+  *status = ev.status;
+  std::vector<S> Xdot;
+  if (ev.status) return Xdot;
+  Xdot.insert(Xdot.end(), X.begin() + n, X.begin() + 2 * n);
+  Xdot.insert(Xdot.end(), ev.q_ddot.begin(), ev.q_ddot.end());
+  Xdot.insert(Xdot.end(), X.begin() + 3 * n, X.begin() + 4 * n);
+  Xdot.insert(Xdot.end(), ev.q_m_ddot.begin(), ev.q_m_ddot.end());
+  Xdot.insert(Xdot.end(), ev.x_dot.begin(), ev.x_dot.end());
+  return Xdot;
+}
+
+}  // namespace
+
+GainCondition EvaluateCondition79(const RobotModel& r, const std::vector<double>& g) {
+  GainCondition c;
+  const double km_min = *std::min_element(r.K_m.begin(), r.K_m.end());
+  const double a1 = Gain(r, g, "alpha1"), a2 = Gain(r, g, "alpha2"), a3 = Gain(r, g, "alpha3");
+  const double psi = MinGain(r, g, "Psi");
+  c.lhs_terms = {{"lambda_min(K_m) alpha1 Psi", km_min * a1 * psi},
+                 {"lambda_min(K_m) alpha3 Psi", km_min * a3 * psi},
+                 {"alpha2", a2},
+                 {"1", 1.0},
+                 {"k_L", MinGain(r, g, "k_L")},
+                 {"k_m", MinGain(r, g, "k_m")}};
+  c.lhs = INFINITY;
+  for (const auto& [name, v] : c.lhs_terms) c.lhs = std::min(c.lhs, v);
+  for (const char* kn : {"k_n2", "k_n3", "k_n4", "k_n5", "k_n6"}) {
+    const double v = Gain(r, g, kn);
+    c.rhs_terms.push_back({std::string("1/") + kn, v > 0 ? 1 / v : INFINITY});
+    c.rhs_lower_bound += c.rhs_terms.back().second;
+  }
+  c.violated = !(c.lhs > c.rhs_lower_bound);
+  return c;
+}
+
+ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains, const std::vector<double>& q_d0) {
+  if (!r.psfb.available) throw std::invalid_argument("robot '" + r.name + "' has no generated PSFB controller");
+  const int n = r.dof;
+  if (static_cast<int>(q_d0.size()) != n) throw std::invalid_argument("RestPoint: q_d0 must have one entry per joint");
+  ClosedLoopPoint pt;
+  pt.gains = gains;
+  pt.q = q_d0;
+  pt.q_dot.assign(n, 0.0);
+  pt.q_m_dot.assign(n, 0.0);
+  pt.jet.assign(6 * n, 0.0);
+  std::copy(q_d0.begin(), q_d0.end(), pt.jet.begin());
+  std::vector<double> G(n);
+  r.f.gravity(pt.q.data(), r.theta_true.data(), G.data());
+  pt.q_m.resize(n);
+  for (int i = 0; i < n; ++i) pt.q_m[i] = pt.q[i] + G[i] / r.K_m[i];
+  pt.x.resize(r.psfb.num_states);
+  r.psfb.f.initial_state(pt.jet.data(), pt.q.data(), pt.q_m.data(), gains.data(), pt.x.data());
+  // Steady state of the filters (43) with r1 = q_m and u = G(q).
+  const double kf1 = Gain(r, gains, "k_f1"), kf2 = Gain(r, gains, "k_f2");
+  auto set = [&](const char* block, int i, double v) { pt.x[PsfbInfo::Find(r.psfb.state_blocks, block).offset + i] = v; };
+  for (int i = 0; i < n; ++i) {
+    const double eps21 = kf2 > 0 ? (pt.q_m[i] - pt.q[i]) / kf2 : 0;
+    set("eps_01", i, pt.q_m[i]);
+    set("eps_02", i, 0);
+    set("eps_11", i, 0);
+    set("eps_12", i, -pt.q_m[i]);
+    set("eps_21", i, eps21);
+    set("eps_22", i, kf1 * eps21);
+    set("v_01", i, kf2 > 0 ? G[i] / kf2 : 0);
+    set("v_02", i, kf2 > 0 ? kf1 * G[i] / kf2 : 0);
+  }
+  return pt;
+}
+
+Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at) {
+  const int n = r.dof, N = 4 * n + r.psfb.num_states;
+  std::vector<double> X;
+  for (const auto* v : {&at.q, &at.q_dot, &at.q_m, &at.q_m_dot, &at.x}) X.insert(X.end(), v->begin(), v->end());
+  const std::vector<double> jet(at.jet.begin(), at.jet.begin() + 5 * n);
+  int status = 0;
+  const std::vector<double> f0 = Flow<double>(r, X, jet, at.gains, &status);
+  if (status) throw std::runtime_error("linearisation point: tanh filter out of its domain");
+  Linearisation lin;
+  lin.size = N;
+  for (double v : f0) lin.equilibrium_residual = std::max(lin.equilibrium_residual, std::abs(v));
+  const double h = 1e-30;
+  const std::vector<Cplx> cjet(jet.begin(), jet.end()), cg(at.gains.begin(), at.gains.end());
+  Eigen::MatrixXd A(N, N);
+  for (int j = 0; j < N; ++j) {
+    std::vector<Cplx> Xc(X.begin(), X.end());
+    Xc[j] += Cplx(0, h);
+    const std::vector<Cplx> f = Flow<Cplx>(r, Xc, cjet, cg, &status);
+    for (int i = 0; i < N; ++i) A(i, j) = f[i].imag() / h;
+  }
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  lin.eigenvalues.assign(ev.data(), ev.data() + N);
+  std::sort(lin.eigenvalues.begin(), lin.eigenvalues.end(), [](const Cplx& a, const Cplx& b) {
+    return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
+  });
+  return lin;
+}
+
+std::string FormatGainReport(const RobotModel& r, const GainCondition& c, const Linearisation& lin,
+                             double damping_threshold) {
+  std::string s = fmt::format("rlfj verify gains ({})\n\nSufficient condition (79), minima over the joints:\n", r.name);
+  s += "  left side  min{...}           = " + fmt::format("{:.6g}\n", c.lhs);
+  for (const auto& [name, v] : c.lhs_terms) s += fmt::format("      {:<28} {:.6g}\n", name, v);
+  s += "  right side >= sum 1/k_ni, i=2..6 = " + fmt::format("{:.6g}   (+ 1/(alpha2 k_n1), not known)\n", c.rhs_lower_bound);
+  for (const auto& [name, v] : c.rhs_terms) s += fmt::format("      {:<28} {:.6g}\n", name, v);
+  if (c.violated)
+    s += fmt::format("  VIOLATED: the right side exceeds the left by a factor of at least {:.3g}; Theorem 1 gives no "
+                     "guarantee for these gains.\n",
+                     c.rhs_lower_bound / c.lhs);
+  else
+    s += "  satisfied by the terms known (the 1/(alpha2 k_n1) term still has to fit).\n";
+
+  s += fmt::format("\nLinearised closed loop ({} states, Jacobian by complex step) at rest; |f(X0)| = {:.3g}{}\n",
+                   lin.size, lin.equilibrium_residual,
+                   lin.equilibrium_residual > 1e-9 ? " (NOT an equilibrium: modes describe the local vector field only)" : " (an equilibrium)");
+  int unstable = 0, poorly = 0;
+  double fastest = 0;
+  for (const auto& l : lin.eigenvalues) {
+    fastest = std::max(fastest, std::abs(l));
+    const double zeta = std::abs(l) > 0 ? -l.real() / std::abs(l) : 1.0;
+    const bool bad = l.real() > 1e-9 * std::max(1.0, std::abs(l));
+    const bool weak = !bad && std::abs(l.imag()) > 0 && zeta < damping_threshold;
+    if (bad) ++unstable;
+    if (weak) ++poorly;
+    if (bad || weak)
+      s += fmt::format("  {} mode {:+.6g} {:+.6g}j rad/s (damping ratio {:.3g})\n", bad ? "UNSTABLE" : "poorly damped",
+                       l.real(), l.imag(), zeta);
+  }
+  s += fmt::format("  {} unstable, {} poorly damped (zeta < {}) of {} eigenvalues; fastest |lambda| = {:.4g} 1/s\n",
+                   unstable, poorly, damping_threshold, lin.eigenvalues.size(), fastest);
+  s += "  rightmost eigenvalues:";
+  for (size_t k = 0; k < std::min<size_t>(6, lin.eigenvalues.size()); ++k)
+    s += fmt::format(" {:.4g}{:+.4g}j", lin.eigenvalues[k].real(), lin.eigenvalues[k].imag());
+  s += "\n";
+  return s;
+}
+
+}  // namespace rlfj

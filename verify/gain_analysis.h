@@ -1,0 +1,49 @@
+#ifndef RLFJ_VERIFY_GAIN_ANALYSIS_H_
+#define RLFJ_VERIFY_GAIN_ANALYSIS_H_
+
+#include <complex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "runtime/robot_model.h"
+#include "verify/controller_checks.h"
+
+namespace rlfj {
+
+// The sufficient gain condition (79) of Theorem 1 with diagonal gains (minima
+// over the joints):
+//   min{λ_min(K_m) α1 Ψ, λ_min(K_m) α3 Ψ, α2, 1, k_L, k_m} > 1/(α2 k_n1) + Σ_{i=2..6} 1/k_ni.
+// k_n1 enters only through k = (1 + k_n1 ζ1²)/m1 (29), with bounds ζ1, m1 the
+// paper does not give, so the right side is reported without 1/(α2 k_n1): a
+// lower bound, which is enough to show a violation.
+struct GainCondition {
+  std::vector<std::pair<std::string, double>> lhs_terms, rhs_terms;
+  double lhs = 0, rhs_lower_bound = 0;
+  bool violated = false;  // lhs <= rhs_lower_bound: (79) fails whatever k_n1 is
+};
+GainCondition EvaluateCondition79(const RobotModel& robot, const std::vector<double>& gains);
+
+// Closed-loop state (q, q̇, q_m, q̇_m, x) at rest at q_d0 with the desired
+// trajectory held there: q = q_d0, q_m = q + K_m⁻¹ G(q) (static deflection),
+// velocities zero, the controller's initial state with its filters at their
+// steady state. An equilibrium when the controller's torque there is G(q).
+ClosedLoopPoint RestPoint(const RobotModel& robot, const std::vector<double>& gains, const std::vector<double>& q_d0);
+
+// Eigenvalues of the Jacobian of the closed-loop vector field (plant +
+// generated controller, true parameters) at `at`, by complex step: exact to
+// rounding. Sorted by decreasing real part.
+struct Linearisation {
+  std::vector<std::complex<double>> eigenvalues;
+  double equilibrium_residual = 0;  // ‖Ẋ‖∞ at the point (0 at an equilibrium)
+  int size = 0;
+};
+Linearisation LineariseClosedLoop(const RobotModel& robot, const ClosedLoopPoint& at);
+
+// Human-readable report of both, naming unstable and poorly damped modes.
+std::string FormatGainReport(const RobotModel& robot, const GainCondition& c, const Linearisation& lin,
+                             double damping_threshold = 0.05);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_VERIFY_GAIN_ANALYSIS_H_
