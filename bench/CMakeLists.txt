@@ -1,1 +1,23 @@
+find_package(benchmark REQUIRED)
+# The orocos-kdl config defines orocos_kdl_LIBRARIES but no imported target.
+find_package(orocos_kdl REQUIRED)
+
+# Speed is measured at full optimisation for this machine; the flags are set on
+# the bench targets only, the libraries keep the project's.
+set(RLFJ_BENCH_OPTIONS -O3 -march=native)
+
+# model_bench compiles generated/puma560/model.hpp itself (the direct calls);
+# the registry's copy in rlfj_robots keeps the project's -O2.
+add_executable(model_bench model_bench.cc)
+target_include_directories(model_bench PRIVATE ${RLFJ_SOURCE_ROOT})
+target_compile_options(model_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
+target_compile_definitions(model_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
+target_link_libraries(model_bench PRIVATE
+  benchmark::benchmark rlfj_codegen rlfj_runtime yaml-cpp nlohmann_json::nlohmann_json ${orocos_kdl_LIBRARIES})
+
+add_executable(codegen_bench codegen_bench.cc)
+target_include_directories(codegen_bench PRIVATE ${RLFJ_SOURCE_ROOT})
+target_compile_options(codegen_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
+target_compile_definitions(codegen_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
+target_link_libraries(codegen_bench PRIVATE benchmark::benchmark rlfj_codegen)
 

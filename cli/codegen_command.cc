@@ -27,6 +27,7 @@ std::function<int()> AddCodegenCommand(CLI::App& app) {
     std::string label = std::filesystem::path(o->yaml).lexically_normal().string();
     const auto pos = label.rfind("robots/");
     if (pos != std::string::npos) label = label.substr(pos);
+    CheckOutputDir(out, o->force);
     const CodegenResult r = RenderRobot(d, label);
     WriteOutputDir(r.files, out, o->force);
     fmt::print("rlfj codegen: {} -> {} (derive {:.3f} s, emit {:.3f} s)\n", o->yaml, out, r.derive_seconds,

@@ -64,7 +64,7 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
     ModelCheckOptions model;
     ControllerCheckOptions controller;
     std::string gains_file;
-    std::vector<double> q_d0;
+    std::vector<double> q_d0, rates;
   };
   auto o = std::make_shared<Options>();
   auto* verify = app.add_subcommand("verify", "check generated code against identities and derivatives");
@@ -85,6 +85,7 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
       "gains", "the sufficient gain condition (79) and the eigenvalues of the linearised closed loop at rest");
   gains->add_option("scenario", o->gains_file, "scenario (or any YAML with robot and controller.gains)")->required();
   gains->add_option("--at", o->q_d0, "desired position to rest at (default: zeros)");
+  gains->add_option("--rate", o->rates, "sample rates for the sampled-data check, Hz (default 2500)");
 
   return [o, verify, model, controller, gains]() -> int {
     if (!*verify) return -1;
@@ -95,9 +96,14 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
       if (static_cast<int>(q_d0.size()) != robot->dof)
         throw InputError("--at", 0, "", "expected " + std::to_string(robot->dof) + " values");
       const GainCondition c = EvaluateCondition79(*robot, packed);
-      const Linearisation lin = LineariseClosedLoop(*robot, RestPoint(*robot, packed, q_d0));
-      std::cout << FormatGainReport(*robot, c, lin);
-      bool unstable = false;
+      const ClosedLoopPoint rest = RestPoint(*robot, packed, q_d0);
+      const Linearisation lin = LineariseClosedLoop(*robot, rest);
+      std::vector<SampledLinearisation> sampled;
+      for (double rate : o->rates.empty() ? std::vector<double>{2500} : o->rates)
+        for (Discretisation d : {Discretisation::kForwardEuler, Discretisation::kExact, Discretisation::kBackwardEuler})
+          sampled.push_back(LineariseSampledData(*robot, rest, rate, d));
+      std::cout << FormatGainReport(*robot, c, lin, sampled);
+      bool unstable = sampled.front().spectral_radius >= 1;
       for (const auto& l : lin.eigenvalues) unstable |= l.real() > 1e-9 * std::max(1.0, std::abs(l));
       return c.violated || unstable ? 1 : 0;
     }

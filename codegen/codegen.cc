@@ -274,14 +274,18 @@ CodegenResult RenderRobot(const PlantDescription& d, const std::string& source_l
   return result;
 }
 
-void WriteOutputDir(const std::map<std::string, std::string>& files, const std::string& out_dir, bool force) {
+void CheckOutputDir(const std::string& out_dir, bool force) {
   const fs::path out = fs::path(out_dir).lexically_normal();
-  if (fs::exists(out) && !force) {
-    std::ifstream meta(out / "meta.json");
-    std::string text((std::istreambuf_iterator<char>(meta)), {});
-    if (text.find("\"generated_by\": \"rlfj codegen\"") == std::string::npos)
-      throw std::runtime_error(out.string() + ": exists and was not written by rlfj codegen; pass --force to replace it");
-  }
+  if (!fs::exists(out) || force) return;
+  std::ifstream meta(out / "meta.json");
+  std::string text((std::istreambuf_iterator<char>(meta)), {});
+  if (text.find("\"generated_by\": \"rlfj codegen\"") == std::string::npos)
+    throw std::runtime_error(out.string() + ": exists and was not written by rlfj codegen; pass --force to replace it");
+}
+
+void WriteOutputDir(const std::map<std::string, std::string>& files, const std::string& out_dir, bool force) {
+  CheckOutputDir(out_dir, force);
+  const fs::path out = fs::path(out_dir).lexically_normal();
   const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
   fs::create_directories(parent);
   const std::string tag = "." + out.filename().string() + ".tmp-" + std::to_string(::getpid());

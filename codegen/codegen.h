@@ -30,6 +30,9 @@ CodegenResult RenderRobot(const PlantDescription& desc, const std::string& sourc
 // Writes `files` into `out_dir` atomically: everything goes to a sibling
 // temporary folder that then replaces `out_dir`. An existing `out_dir` that
 // was not written by rlfj codegen is only replaced when `force` is set.
+// Throws when WriteOutputDir would refuse `out_dir` (checked before deriving).
+void CheckOutputDir(const std::string& out_dir, bool force);
+
 void WriteOutputDir(const std::map<std::string, std::string>& files, const std::string& out_dir, bool force);
 
 // FNV-1a 64-bit digest of `text`, as 16 hex digits (staleness check, not security).

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -18,14 +19,20 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
+  // Errors about a keyed value point at its key's line (a block mapping or
+  // list itself starts on the line after its key); others at the node.
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
                          const std::string& message) const {
-    throw InputError(file_, node ? LineOf(node) : 0, key, message);
+    auto it = key_lines_.find(key);
+    const int line = it != key_lines_.end() ? it->second : (node ? LineOf(node) : 0);
+    throw InputError(file_, line, key, message);
   }
 
-  void CheckKeys(const YAML::Node& map, const std::string& where,
-                 const std::set<std::string>& allowed) const {
+  // Also records the line of every key, and rejects duplicates (which
+  // yaml-cpp would otherwise resolve silently to the first).
+  void CheckKeys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) {
     if (!map.IsMap()) Fail(map, where, "expected a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : map) {
       const std::string k = kv.first.as<std::string>();
       if (!allowed.count(k)) {
@@ -33,13 +40,24 @@ class Reader {
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
         Fail(kv.first, Join(where, k), "unknown key (allowed here: " + list + ")");
       }
+      if (!seen.insert(k).second) throw InputError(file_, LineOf(kv.first), Join(where, k), "duplicate key");
+      key_lines_[Join(where, k)] = LineOf(kv.first);
     }
   }
 
+  // A missing key is reported at the line of the mapping's own key.
   YAML::Node Require(const YAML::Node& map, const std::string& where, const std::string& k) const {
     YAML::Node n = map[k];
-    if (!n) Fail(map, Join(where, k), "missing required key");
+    if (!n) {
+      auto it = key_lines_.find(where);
+      throw InputError(file_, it != key_lines_.end() ? it->second : 0, Join(where, k), "missing required key");
+    }
     return n;
+  }
+
+  int KeyLine(const std::string& key) const {
+    auto it = key_lines_.find(key);
+    return it != key_lines_.end() ? it->second : 0;
   }
 
   std::string String(const YAML::Node& n, const std::string& key) const {
@@ -86,9 +104,10 @@ class Reader {
 
  private:
   std::string file_;
+  std::map<std::string, int> key_lines_;
 };
 
-void ReadActuators(const Reader& r, const YAML::Node& root, PlantDescription& d) {
+void ReadActuators(Reader& r, const YAML::Node& root, PlantDescription& d) {
   const YAML::Node act = r.Require(root, "", "actuators");
   r.CheckKeys(act, "actuators", {"J", "B", "K_m", "J_bar", "K_m_bar"});
   const size_t n = d.joint_names.size();
@@ -98,12 +117,14 @@ void ReadActuators(const Reader& r, const YAML::Node& root, PlantDescription& d)
         r.Fail(node[i], Reader::Index(key, i), "must be positive (diagonal of a positive-definite matrix)");
     return v;
   };
-  d.actuators.J = positive(r.Require(act, "actuators", "J"), "actuators.J",
-                           r.Vector(act["J"], "actuators.J", n));
-  d.actuators.B = positive(r.Require(act, "actuators", "B"), "actuators.B",
-                           r.Vector(act["B"], "actuators.B", n));
-  d.actuators.K_m = positive(r.Require(act, "actuators", "K_m"), "actuators.K_m",
-                             r.Vector(act["K_m"], "actuators.K_m", n));
+  auto diagonal = [&](const char* name) {
+    const std::string key = std::string("actuators.") + name;
+    const YAML::Node node = r.Require(act, "actuators", name);  // before reading it
+    return positive(node, key, r.Vector(node, key, n));
+  };
+  d.actuators.J = diagonal("J");
+  d.actuators.B = diagonal("B");
+  d.actuators.K_m = diagonal("K_m");
   d.actuators.J_bar = r.Number(r.Require(act, "actuators", "J_bar"), "actuators.J_bar");
   d.actuators.K_m_bar = r.Number(r.Require(act, "actuators", "K_m_bar"), "actuators.K_m_bar");
   for (size_t i = 0; i < n; ++i) {
@@ -140,7 +161,7 @@ std::vector<std::vector<SourcedExpr>> ReadMatrix(const Reader& r, const YAML::No
   return m;
 }
 
-void ReadExplicit(const Reader& r, const YAML::Node& root, PlantDescription& d) {
+void ReadExplicit(Reader& r, const YAML::Node& root, PlantDescription& d) {
   r.CheckKeys(root, "", {"name", "description", "form", "joints", "parameters", "mass_matrix",
                          "potential_energy", "friction", "printed_coriolis_matrix", "actuators",
                          "controllers"});
@@ -195,7 +216,7 @@ void ReadExplicit(const Reader& r, const YAML::Node& root, PlantDescription& d) 
   }
 }
 
-void ReadSerialChain(const Reader& r, const YAML::Node& root, PlantDescription& d) {
+void ReadSerialChain(Reader& r, const YAML::Node& root, PlantDescription& d) {
   r.CheckKeys(root, "", {"name", "description", "form", "convention", "gravity", "links", "actuators",
                          "controllers"});
   const std::string conv = r.String(r.Require(root, "", "convention"), "convention");
@@ -309,6 +330,7 @@ GiNaC::ex ParseExpression(const std::string& text, const GiNaC::symtab& symbols,
     std::smatch m;
     if (std::regex_search(what, m, kUnknown))
       throw InputError(file, line, key, "undefined symbol '" + m[1].str() + "' in '" + text + "'");
+    what = what.substr(0, what.find('\n'));  // GiNaC appends its source location on a second line
     throw InputError(file, line, key, "cannot parse expression '" + text + "': " + what);
   }
 }
@@ -345,6 +367,7 @@ PlantDescription LoadDescription(const std::string& path) {
       r.Fail(root["form"], "form", "expected 'explicit' or 'serial_chain', got '" + form + "'");
     }
     ReadActuators(r, root, d);
+    d.mass_matrix_line = r.KeyLine(d.form == PlantDescription::Form::kExplicit ? "mass_matrix" : "links");
     if (const YAML::Node c = root["controllers"]) {
       if (!c.IsSequence()) r.Fail(c, "controllers", "expected a list of controller names, e.g. [psfb]");
       for (size_t i = 0; i < c.size(); ++i) {

@@ -61,6 +61,7 @@ struct PlantDescription {
 
   // Explicit form.
   std::vector<std::vector<SourcedExpr>> mass_matrix;
+  int mass_matrix_line = 0;  // line of the key that defines M (mass_matrix or links), for messages
   SourcedExpr potential_energy;
   std::vector<SourcedExpr> friction;  // diagonal of F_d
   // The V_m(q, q̇) printed in a paper, kept only to compare against the one

@@ -303,7 +303,7 @@ void CheckPositiveDefinite(const PlantDescription& d, SymbolicModel& m) {
       for (int i = 0; i < n; ++i) os << (i ? ", " : "") << qv[i];
       os << "] its smallest eigenvalue is " << lmin;
       const bool expl = d.form == PlantDescription::Form::kExplicit;
-      throw InputError(d.file, expl ? d.mass_matrix[0][0].line : 0, expl ? "mass_matrix" : "links", os.str());
+      throw InputError(d.file, d.mass_matrix_line, expl ? "mass_matrix" : "links", os.str());
     }
   }
 }

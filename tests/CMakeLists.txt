@@ -25,3 +25,10 @@ rlfj_add_test(psfb_test SOURCES psfb_test.cc LIBS rlfj_codegen rlfj_runtime rlfj
 rlfj_add_test(eval_command_test SOURCES eval_command_test.cc LIBS rlfj_cli)
 rlfj_add_test(gain_analysis_test SOURCES gain_analysis_test.cc LIBS rlfj_verify rlfj_runtime)
 
+# Reference dynamics from orocos-kdl (the config defines orocos_kdl_LIBRARIES
+# but no imported target).
+find_package(orocos_kdl REQUIRED)
+rlfj_add_test(kdl_reference_test SOURCES kdl_reference_test.cc
+  LIBS rlfj_codegen rlfj_runtime yaml-cpp ${orocos_kdl_LIBRARIES})
+rlfj_add_test(description_test SOURCES description_test.cc LIBS rlfj_codegen)
+

@@ -1,6 +1,7 @@
 #include "verify/gain_analysis.h"
 
 #include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
@@ -127,8 +128,132 @@ Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at
   return lin;
 }
 
+const char* DiscretisationName(Discretisation d) {
+  switch (d) {
+    case Discretisation::kForwardEuler:
+      return "forward Euler";
+    case Discretisation::kExact:
+      return "exact (y held)";
+    case Discretisation::kBackwardEuler:
+      return "backward Euler";
+  }
+  return "?";
+}
+
+SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopPoint& at, double sample_rate,
+                                          Discretisation scheme) {
+  const int n = r.dof, ns = r.psfb.num_states, np = 4 * n;
+  const double T = 1.0 / sample_rate, h = 1e-30;
+  const std::vector<Cplx> jet(at.jet.begin(), at.jet.begin() + 5 * n), g(at.gains.begin(), at.gains.end());
+  std::vector<double> Xp;
+  for (const auto* v : {&at.q, &at.q_dot, &at.q_m, &at.q_m_dot}) Xp.insert(Xp.end(), v->begin(), v->end());
+  // Controller Jacobians with respect to y = (q, q_m) and x.
+  auto controller = [&](const std::vector<Cplx>& q, const std::vector<Cplx>& qm, const std::vector<Cplx>& x,
+                        std::vector<Cplx>& u, std::vector<Cplx>& xd) {
+    u.assign(n, 0.0);
+    xd.assign(ns, 0.0);
+    if (r.psfb.c.derivative(jet.data(), q.data(), qm.data(), x.data(), g.data(), u.data(), xd.data()))
+      throw std::runtime_error("sampled-data linearisation: tanh filter out of its domain");
+  };
+  Eigen::MatrixXd Uy(n, 2 * n), Ux(n, ns), Fy(ns, 2 * n), Fx(ns, ns);
+  for (int j = 0; j < 2 * n + ns; ++j) {
+    std::vector<Cplx> q(at.q.begin(), at.q.end()), qm(at.q_m.begin(), at.q_m.end()), x(at.x.begin(), at.x.end()), u, xd;
+    if (j < n) q[j] += Cplx(0, h);
+    else if (j < 2 * n) qm[j - n] += Cplx(0, h);
+    else x[j - 2 * n] += Cplx(0, h);
+    controller(q, qm, x, u, xd);
+    for (int i = 0; i < n; ++i) (j < 2 * n ? Uy(i, j) : Ux(i, j - 2 * n)) = u[i].imag() / h;
+    for (int i = 0; i < ns; ++i) (j < 2 * n ? Fy(i, j) : Fx(i, j - 2 * n)) = xd[i].imag() / h;
+  }
+  // Plant Jacobians A_p = ∂f/∂X_p, B_p = ∂f/∂u of eq. (1).
+  std::vector<Cplx> u0(n), xd0;
+  {
+    std::vector<Cplx> q(at.q.begin(), at.q.end()), qm(at.q_m.begin(), at.q_m.end()), x(at.x.begin(), at.x.end());
+    controller(q, qm, x, u0, xd0);
+  }
+  auto plant = [&](const std::vector<Cplx>& X, const std::vector<Cplx>& u) {
+    std::vector<Cplx> theta(r.theta_true.begin(), r.theta_true.end()), M(n * n), hh(n), f(n);
+    const Cplx* q = X.data();
+    const Cplx *qd = q + n, *qm = q + 2 * n, *qmd = q + 3 * n;
+    r.c.mass_matrix(q, theta.data(), M.data());
+    r.c.coriolis_gravity(q, qd, theta.data(), hh.data());
+    r.c.friction(qd, theta.data(), f.data());
+    Eigen::MatrixXcd Mm(n, n);
+    Eigen::VectorXcd rhs(n);
+    std::vector<Cplx> out(X.begin() + n, X.begin() + 2 * n);
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < n; ++k) Mm(i, k) = M[i * n + k];
+      rhs[i] = r.K_m[i] * (qm[i] - q[i]) - hh[i] - f[i];
+    }
+    const Eigen::VectorXcd qdd = Mm.partialPivLu().solve(rhs);
+    out.insert(out.end(), qdd.data(), qdd.data() + n);
+    out.insert(out.end(), qmd, qmd + n);
+    for (int i = 0; i < n; ++i) out.push_back((u[i] - r.B[i] * qmd[i] - r.K_m[i] * (qm[i] - q[i])) / r.J[i]);
+    return out;
+  };
+  Eigen::MatrixXd Ap(np, np), Bp(np, n);
+  for (int j = 0; j < np + n; ++j) {
+    std::vector<Cplx> X(Xp.begin(), Xp.end()), u = u0;
+    if (j < np) X[j] += Cplx(0, h);
+    else u[j - np] += Cplx(0, h);
+    const std::vector<Cplx> f = plant(X, u);
+    for (int i = 0; i < np; ++i) (j < np ? Ap(i, j) : Bp(i, j - np)) = f[i].imag() / h;
+  }
+  // Zero-order hold: [Φ Γ] = top rows of exp([[A, B], [0, 0]] T).
+  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(np + n, np + n);
+  aug.topLeftCorner(np, np) = Ap * T;
+  aug.topRightCorner(np, n) = Bp * T;
+  const Eigen::MatrixXd E = aug.exp();
+  const Eigen::MatrixXd Phi = E.topLeftCorner(np, np), Gam = E.topRightCorner(np, n);
+  // Controller step: x+ = Mx x + My y.
+  Eigen::MatrixXd Mx, My;
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(ns, ns);
+  switch (scheme) {
+    case Discretisation::kForwardEuler:
+      Mx = I + T * Fx;
+      My = T * Fy;
+      break;
+    case Discretisation::kBackwardEuler: {
+      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(I - T * Fx);
+      Mx = lu.solve(I);
+      My = lu.solve(T * Fy);
+      break;
+    }
+    case Discretisation::kExact: {
+      Eigen::MatrixXd c = Eigen::MatrixXd::Zero(ns + 2 * n, ns + 2 * n);
+      c.topLeftCorner(ns, ns) = Fx * T;
+      c.topRightCorner(ns, 2 * n) = Fy * T;
+      const Eigen::MatrixXd Ec = c.exp();
+      Mx = Ec.topLeftCorner(ns, ns);
+      My = Ec.topRightCorner(ns, 2 * n);
+      break;
+    }
+  }
+  // y = C X_p picks q and q_m.
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(2 * n, np);
+  for (int i = 0; i < n; ++i) {
+    C(i, i) = 1;
+    C(n + i, 2 * n + i) = 1;
+  }
+  Eigen::MatrixXd A(np + ns, np + ns);
+  A.topLeftCorner(np, np) = Phi + Gam * Uy * C;
+  A.topRightCorner(np, ns) = Gam * Ux;
+  A.bottomLeftCorner(ns, np) = My * C;
+  A.bottomRightCorner(ns, ns) = Mx;
+  SampledLinearisation s;
+  s.sample_rate = sample_rate;
+  s.scheme = scheme;
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  s.eigenvalues.assign(ev.data(), ev.data() + ev.size());
+  std::sort(s.eigenvalues.begin(), s.eigenvalues.end(), [](const Cplx& a, const Cplx& b) {
+    return std::abs(a) != std::abs(b) ? std::abs(a) > std::abs(b) : a.imag() > b.imag();
+  });
+  s.spectral_radius = s.eigenvalues.empty() ? 0 : std::abs(s.eigenvalues.front());
+  return s;
+}
+
 std::string FormatGainReport(const RobotModel& r, const GainCondition& c, const Linearisation& lin,
-                             double damping_threshold) {
+                             const std::vector<SampledLinearisation>& sampled, double damping_threshold) {
   std::string s = fmt::format("rlfj verify gains ({})\n\nSufficient condition (79), minima over the joints:\n", r.name);
   s += "  left side  min{...}           = " + fmt::format("{:.6g}\n", c.lhs);
   for (const auto& [name, v] : c.lhs_terms) s += fmt::format("      {:<28} {:.6g}\n", name, v);
@@ -163,6 +288,11 @@ std::string FormatGainReport(const RobotModel& r, const GainCondition& c, const 
   for (size_t k = 0; k < std::min<size_t>(6, lin.eigenvalues.size()); ++k)
     s += fmt::format(" {:.4g}{:+.4g}j", lin.eigenvalues[k].real(), lin.eigenvalues[k].imag());
   s += "\n";
+  if (!sampled.empty()) s += "\nSampled-data loop linearised at the same point (plant over one period with u held):\n";
+  for (const auto& sd : sampled) {
+    s += fmt::format("  {:>8.0f} Hz, {:<15} spectral radius {:.9f}  {}\n", sd.sample_rate, DiscretisationName(sd.scheme),
+                     sd.spectral_radius, sd.spectral_radius < 1 ? "stable" : "UNSTABLE");
+  }
   return s;
 }
 

@@ -40,9 +40,29 @@ struct Linearisation {
 };
 Linearisation LineariseClosedLoop(const RobotModel& robot, const ClosedLoopPoint& at);
 
+// How the controller state is advanced over one sample period T while the
+// measurements y = (q, q_m) are held: x+ = x + T f(x, y) (forward Euler, what
+// a sampled C controller does), the exact flow of ẋ = f(x, y) with y held, or
+// backward Euler x+ = x + T f(x+, y).
+enum class Discretisation { kForwardEuler, kExact, kBackwardEuler };
+const char* DiscretisationName(Discretisation d);
+
+// The sampled-data loop linearised at `at` (an equilibrium): the plant over one
+// period with u held (exact zero-order-hold discretisation of its Jacobian),
+// u_k and the controller step computed from the samples of q, q_m. Stable iff
+// the spectral radius is below 1.
+struct SampledLinearisation {
+  double sample_rate = 0;
+  Discretisation scheme = Discretisation::kForwardEuler;
+  double spectral_radius = 0;
+  std::vector<std::complex<double>> eigenvalues;  // of the one-period map, by decreasing modulus
+};
+SampledLinearisation LineariseSampledData(const RobotModel& robot, const ClosedLoopPoint& at, double sample_rate,
+                                          Discretisation scheme);
+
 // Human-readable report of both, naming unstable and poorly damped modes.
 std::string FormatGainReport(const RobotModel& robot, const GainCondition& c, const Linearisation& lin,
-                             double damping_threshold = 0.05);
+                             const std::vector<SampledLinearisation>& sampled = {}, double damping_threshold = 0.05);
 
 }  // namespace rlfj
 

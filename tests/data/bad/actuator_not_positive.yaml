@@ -1,0 +1,17 @@
+# Bad: actuators.B[1] = 0 (line 14); B must be positive definite.
+name: bad_actuator_not_positive
+form: explicit
+joints: [link1, link2]
+parameters: {t1: 5.68, t2: 0.43}
+mass_matrix:
+  - ["t1", "0"]
+  - ["0", "t2"]
+friction: ["0", "0"]
+actuators:
+  J: [2.5, 0.2]
+  B:
+    - 1.3
+    - 0
+  K_m: [150, 18]
+  J_bar: 3
+  K_m_bar: 200

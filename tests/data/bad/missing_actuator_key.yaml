@@ -1,0 +1,14 @@
+# Bad: the actuators block (line 10) has no K_m.
+name: bad_missing_actuator_key
+form: explicit
+joints: [link1, link2]
+parameters: {t1: 5.68, t2: 0.43}
+mass_matrix:
+  - ["t1", "0"]
+  - ["0", "t2"]
+friction: ["0", "0"]
+actuators:
+  J: [2.5, 0.2]
+  B: [1.3, 0.8]
+  J_bar: 3
+  K_m_bar: 200
