@@ -3,61 +3,14 @@
 #include <iostream>
 #include <memory>
 
-#include <yaml-cpp/yaml.h>
-
+#include "cli/scenario_gains.h"
 #include "codegen/input_error.h"
-#include "runtime/psfb_gains.h"
 #include "runtime/robot_model.h"
 #include "verify/controller_checks.h"
 #include "verify/gain_analysis.h"
 #include "verify/model_checks.h"
 
 namespace rlfj::cli {
-namespace {
-
-// Robot and PSFB gains from a scenario (robot, controller.name, controller.gains).
-std::pair<const RobotModel*, std::vector<double>> ReadGains(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, 0, "", "cannot open file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, e.mark.line + 1, "", "malformed YAML: " + e.msg);
-  }
-  auto line = [](const YAML::Node& n) { return n.Mark().line + 1; };
-  if (!root["robot"]) throw InputError(path, 0, "robot", "missing required key");
-  const RobotModel* robot = nullptr;
-  try {
-    robot = &FindRobot(root["robot"].as<std::string>());
-  } catch (const std::invalid_argument& e) {
-    throw InputError(path, line(root["robot"]), "robot", e.what());
-  }
-  const YAML::Node c = root["controller"];
-  if (!c || !c["gains"]) throw InputError(path, 0, "controller.gains", "missing required key");
-  const std::string name = c["name"] ? c["name"].as<std::string>() : "psfb";
-  if (name != "psfb" && name != "emk")
-    throw InputError(path, line(c["name"]), "controller.name", "gains can be analysed for psfb and emk, not '" + name + "'");
-  PsfbGainMap gains;
-  for (const auto& kv : c["gains"]) {
-    const std::string key = kv.first.as<std::string>();
-    try {
-      gains[key] = kv.second.IsSequence() ? kv.second.as<std::vector<double>>() : std::vector<double>{kv.second.as<double>()};
-    } catch (const YAML::Exception&) {
-      throw InputError(path, line(kv.second), "controller.gains." + key, "expected a number or a list of numbers");
-    }
-  }
-  std::vector<double> packed;
-  try {
-    packed = PackPsfbGains(*robot, gains);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(path, line(c["gains"]), "controller.gains", e.what());
-  }
-  return {robot, name == "emk" ? EmkGains(*robot, packed) : packed};
-}
-
-}  // namespace
-
 std::function<int()> AddVerifyCommand(CLI::App& app) {
   struct Options {
     std::string robot;
@@ -90,7 +43,9 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
   return [o, verify, model, controller, gains]() -> int {
     if (!*verify) return -1;
     if (*gains) {
-      const auto [robot, packed] = ReadGains(o->gains_file);
+      const ScenarioGains sg = ReadScenarioGains(o->gains_file);
+      const RobotModel* robot = sg.robot;
+      const std::vector<double>& packed = sg.packed;
       std::vector<double> q_d0 = o->q_d0;
       if (q_d0.empty()) q_d0.assign(robot->dof, 0.0);
       if (static_cast<int>(q_d0.size()) != robot->dof)
@@ -103,9 +58,7 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
         for (Discretisation d : {Discretisation::kForwardEuler, Discretisation::kExact, Discretisation::kBackwardEuler})
           sampled.push_back(LineariseSampledData(*robot, rest, rate, d));
       std::cout << FormatGainReport(*robot, c, lin, sampled);
-      bool unstable = sampled.front().spectral_radius >= 1;
-      for (const auto& l : lin.eigenvalues) unstable |= l.real() > 1e-9 * std::max(1.0, std::abs(l));
-      return c.violated || unstable ? 1 : 0;
+      return c.violated || !lin.stable() || !sampled.front().stable() ? 1 : 0;
     }
     VerifyReport report;
     if (*model) report = VerifyModel(FindRobot(o->robot), o->model);

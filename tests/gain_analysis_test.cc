@@ -1,6 +1,7 @@
 // rlfj verify gains: condition (79) and the linearised closed loop, on the
 // paper's Table II gains (scenarios/paper_imi2.yaml).
 #include "verify/gain_analysis.h"
+#include "verify/gain_tuning.h"
 
 #include <gtest/gtest.h>
 
@@ -64,6 +65,45 @@ TEST(Linearisation, RestPointWithGravityIsAtTheStaticDeflection) {
                    {"Gamma_L", {0}}, {"Gamma_f", {0}}};
   const ClosedLoopPoint pt = RestPoint(r, PackPsfbGains(r, g), {0.5});
   EXPECT_NEAR(pt.q_m[0] - pt.q[0], 10.0 * std::sin(0.5) / 100.0, 1e-15);  // K_m (q_m − q) = m g l sin q
+}
+
+}  // namespace
+}  // namespace rlfj
+
+namespace rlfj {
+namespace {
+
+// The sampled map of a fast sampler tends to exp(λ T) of the continuous modes.
+TEST(SampledData, ApproachesTheContinuousLoopAtHighRates) {
+  const RobotModel& r = FindRobot("imi2");
+  const ClosedLoopPoint rest = RestPoint(r, PackPsfbGains(r, TableII()), {0.0, 0.0});
+  const Linearisation lin = LineariseClosedLoop(r, rest);
+  const double rate = 1e6;
+  const SampledLinearisation sd = LineariseSampledData(r, rest, rate, Discretisation::kExact);
+  EXPECT_EQ(sd.neutral, lin.neutral);
+  EXPECT_EQ(lin.neutral, 2 * 5 + 6 * 2);  // w (n·p), θ̂_L and θ̂_f (3n each)
+  EXPECT_NEAR(std::log(sd.spectral_radius) * rate, lin.rightmost.real(), 1e-3 * std::abs(lin.rightmost.real()));
+  EXPECT_FALSE(sd.stable());  // Table II is unstable at every rate (its continuous loop is)
+}
+
+TEST(GainTuning, FindsAStableSampledLoopWithinTheBoundsDeterministically) {
+  const RobotModel& r = FindRobot("imi2");
+  TuningOptions o;
+  o.sample_rate = 2500;
+  const TuningResult a = TuneGains(r, TableII(), {0.0, 0.0}, o), b = TuneGains(r, TableII(), {0.0, 0.0}, o);
+  EXPECT_GT(a.start_radius, 1.0);
+  EXPECT_LT(a.radius, 1.0);
+  EXPECT_TRUE(a.sampled.stable());
+  EXPECT_TRUE(a.continuous.stable());
+  EXPECT_EQ(a.gains, b.gains);
+  const PsfbGainMap start = TableII();
+  for (const auto& block : o.blocks)
+    for (size_t i = 0; i < start.at(block).size(); ++i) {
+      const double ratio = a.gains.at(block)[i] / start.at(block)[i];
+      EXPECT_LE(ratio, o.max_factor * (1 + 1e-5)) << block;
+      EXPECT_GE(ratio, 1 / o.max_factor * (1 - 1e-5)) << block;
+    }
+  EXPECT_EQ(a.gains.at("Gamma_L"), start.at("Gamma_L"));  // adaptation gains are not tuned
 }
 
 }  // namespace

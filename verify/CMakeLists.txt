@@ -1,3 +1,3 @@
-add_library(rlfj_verify check_result.cc controller_checks.cc gain_analysis.cc model_checks.cc)
+add_library(rlfj_verify check_result.cc controller_checks.cc gain_analysis.cc gain_tuning.cc model_checks.cc)
 target_include_directories(rlfj_verify PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_verify PUBLIC rlfj_runtime PRIVATE fmt::fmt Eigen3::Eigen)

@@ -125,6 +125,15 @@ Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at
   std::sort(lin.eigenvalues.begin(), lin.eigenvalues.end(), [](const Cplx& a, const Cplx& b) {
     return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
   });
+  lin.rightmost = Cplx(-INFINITY, 0);
+  for (const Cplx& l : lin.eigenvalues) {
+    lin.fastest = std::max(lin.fastest, std::abs(l));
+    if (std::abs(l) < 1e-9) {
+      ++lin.neutral;
+    } else if (l.real() > lin.rightmost.real()) {
+      lin.rightmost = l;
+    }
+  }
   return lin;
 }
 
@@ -248,7 +257,12 @@ SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopP
   std::sort(s.eigenvalues.begin(), s.eigenvalues.end(), [](const Cplx& a, const Cplx& b) {
     return std::abs(a) != std::abs(b) ? std::abs(a) > std::abs(b) : a.imag() > b.imag();
   });
-  s.spectral_radius = s.eigenvalues.empty() ? 0 : std::abs(s.eigenvalues.front());
+  for (const Cplx& l : s.eigenvalues) {
+    if (std::abs(l - 1.0) < 1e-8)
+      ++s.neutral;
+    else
+      s.spectral_radius = std::max(s.spectral_radius, std::abs(l));
+  }
   return s;
 }
 
@@ -270,11 +284,10 @@ std::string FormatGainReport(const RobotModel& r, const GainCondition& c, const 
                    lin.size, lin.equilibrium_residual,
                    lin.equilibrium_residual > 1e-9 ? " (NOT an equilibrium: modes describe the local vector field only)" : " (an equilibrium)");
   int unstable = 0, poorly = 0;
-  double fastest = 0;
   for (const auto& l : lin.eigenvalues) {
-    fastest = std::max(fastest, std::abs(l));
-    const double zeta = std::abs(l) > 0 ? -l.real() / std::abs(l) : 1.0;
-    const bool bad = l.real() > 1e-9 * std::max(1.0, std::abs(l));
+    if (std::abs(l) < 1e-9) continue;  // neutral adaptation states
+    const double zeta = -l.real() / std::abs(l);
+    const bool bad = l.real() >= 0;
     const bool weak = !bad && std::abs(l.imag()) > 0 && zeta < damping_threshold;
     if (bad) ++unstable;
     if (weak) ++poorly;
@@ -282,16 +295,19 @@ std::string FormatGainReport(const RobotModel& r, const GainCondition& c, const 
       s += fmt::format("  {} mode {:+.6g} {:+.6g}j rad/s (damping ratio {:.3g})\n", bad ? "UNSTABLE" : "poorly damped",
                        l.real(), l.imag(), zeta);
   }
-  s += fmt::format("  {} unstable, {} poorly damped (zeta < {}) of {} eigenvalues; fastest |lambda| = {:.4g} 1/s\n",
-                   unstable, poorly, damping_threshold, lin.eigenvalues.size(), fastest);
-  s += "  rightmost eigenvalues:";
-  for (size_t k = 0; k < std::min<size_t>(6, lin.eigenvalues.size()); ++k)
-    s += fmt::format(" {:.4g}{:+.4g}j", lin.eigenvalues[k].real(), lin.eigenvalues[k].imag());
+  s += fmt::format("  {} unstable, {} poorly damped (zeta < {}) of {} eigenvalues ({} neutral: the adaptation states "
+                   "at rest); rightmost {:.4g}{:+.4g}j; fastest |lambda| = {:.4g} 1/s\n",
+                   unstable, poorly, damping_threshold, lin.eigenvalues.size(), lin.neutral, lin.rightmost.real(),
+                   lin.rightmost.imag(), lin.fastest);
+  s += "  rightmost non-neutral eigenvalues:";
+  int shown = 0;
+  for (const auto& l : lin.eigenvalues)
+    if (std::abs(l) >= 1e-9 && shown++ < 6) s += fmt::format(" {:.4g}{:+.4g}j", l.real(), l.imag());
   s += "\n";
   if (!sampled.empty()) s += "\nSampled-data loop linearised at the same point (plant over one period with u held):\n";
   for (const auto& sd : sampled) {
-    s += fmt::format("  {:>8.0f} Hz, {:<15} spectral radius {:.9f}  {}\n", sd.sample_rate, DiscretisationName(sd.scheme),
-                     sd.spectral_radius, sd.spectral_radius < 1 ? "stable" : "UNSTABLE");
+    s += fmt::format("  {:>8.0f} Hz, {:<15} spectral radius {:.9f}  {}  ({} neutral)\n", sd.sample_rate,
+                     DiscretisationName(sd.scheme), sd.spectral_radius, sd.stable() ? "stable" : "UNSTABLE", sd.neutral);
   }
   return s;
 }

@@ -33,10 +33,19 @@ ClosedLoopPoint RestPoint(const RobotModel& robot, const std::vector<double>& ga
 // Eigenvalues of the Jacobian of the closed-loop vector field (plant +
 // generated controller, true parameters) at `at`, by complex step: exact to
 // rounding. Sorted by decreasing real part.
+//
+// At rest the adaptation states (w, θ̂_L, θ̂_f: n·p + 6n of them) are neutral:
+// nothing depends on them while the errors vanish, so their columns of the
+// Jacobian are zero and they contribute exact zero eigenvalues (exact ones of
+// the sampled map). Stability is decided on the other modes.
 struct Linearisation {
   std::vector<std::complex<double>> eigenvalues;
   double equilibrium_residual = 0;  // ‖Ẋ‖∞ at the point (0 at an equilibrium)
   int size = 0;
+  int neutral = 0;                  // eigenvalues with |λ| < 1e-9
+  std::complex<double> rightmost;   // the non-neutral eigenvalue with the largest real part
+  double fastest = 0;               // max |λ| (the stiffness a simulation or a sampler faces)
+  bool stable() const { return rightmost.real() < 0; }
 };
 Linearisation LineariseClosedLoop(const RobotModel& robot, const ClosedLoopPoint& at);
 
@@ -54,8 +63,10 @@ const char* DiscretisationName(Discretisation d);
 struct SampledLinearisation {
   double sample_rate = 0;
   Discretisation scheme = Discretisation::kForwardEuler;
-  double spectral_radius = 0;
+  double spectral_radius = 0;  // over the non-neutral eigenvalues
+  int neutral = 0;             // eigenvalues with |λ − 1| < 1e-8 (the adaptation states)
   std::vector<std::complex<double>> eigenvalues;  // of the one-period map, by decreasing modulus
+  bool stable() const { return spectral_radius < 1; }
 };
 SampledLinearisation LineariseSampledData(const RobotModel& robot, const ClosedLoopPoint& at, double sample_rate,
                                           Discretisation scheme);

@@ -1,0 +1,88 @@
+#include "cli/tune_command.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fmt/core.h>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+#include "cli/scenario_gains.h"
+#include "codegen/input_error.h"
+#include "verify/gain_tuning.h"
+
+namespace rlfj::cli {
+
+std::function<int()> AddTuneCommand(CLI::App& app) {
+  struct Options {
+    std::string scenario, out, scheme = "euler";
+    double rate = 2500, max_factor = 10;
+    bool force = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("tune", "search PSFB gains that make the sampled-data loop stable at rest");
+  cmd->add_option("scenario", o->scenario, "scenario with a psfb controller (its gains are the start)")->required();
+  cmd->add_option("-o,--output", o->out, "tuned scenario to write")->required();
+  cmd->add_option("--rate", o->rate, "sample rate, Hz")->check(CLI::PositiveNumber);
+  cmd->add_option("--scheme", o->scheme, "controller discretisation: euler, exact or backward")
+      ->check(CLI::IsMember({"euler", "exact", "backward"}));
+  cmd->add_option("--max-factor", o->max_factor, "each gain stays within [g0/F, g0*F]")->check(CLI::Range(1.0, 1e6));
+  cmd->add_flag("--force", o->force, "overwrite OUT");
+  return [o, cmd]() -> int {
+    if (!*cmd) return -1;
+    namespace fs = std::filesystem;
+    if (fs::exists(o->out) && !o->force) throw std::runtime_error(o->out + ": exists; pass --force to overwrite it");
+    const ScenarioGains sg = ReadScenarioGains(o->scenario);
+    TuningOptions opt;
+    opt.sample_rate = o->rate;
+    opt.max_factor = o->max_factor;
+    opt.scheme = o->scheme == "exact"      ? Discretisation::kExact
+                 : o->scheme == "backward" ? Discretisation::kBackwardEuler
+                                           : Discretisation::kForwardEuler;
+    const TuningResult t = TuneGains(*sg.robot, sg.gains, std::vector<double>(sg.robot->dof, 0.0), opt);
+
+    YAML::Node root = YAML::LoadFile(o->scenario);
+    YAML::Node gains = root["controller"]["gains"];
+    for (const auto& [name, values] : t.gains) {
+      const auto text = [](double v) { return fmt::format("{:.6g}", v); };
+      if (values.size() == 1) {
+        gains[name] = text(values[0]);
+      } else {
+        YAML::Node seq(YAML::NodeType::Sequence);
+        for (double v : values) seq.push_back(text(v));
+        seq.SetStyle(YAML::EmitterStyle::Flow);
+        gains[name] = seq;
+      }
+    }
+    if (root["name"]) root["name"] = root["name"].as<std::string>() + "_tuned";
+    root["description"] = fmt::format("{} - PSFB gains tuned by rlfj tune for {} Hz (see header)",
+                                      root["description"] ? root["description"].as<std::string>() : "", o->rate);
+    YAML::Emitter em;
+    em << root;
+    std::string header = fmt::format(
+        "# Written by: rlfj tune {} -o {} --rate {} --scheme {} --max-factor {}\n"
+        "# Objective: spectral radius of the sampled-data loop ({} Hz, {} controller step) linearised\n"
+        "#   at rest, neutral adaptation modes excluded (verify/gain_tuning.h).\n"
+        "# Constraints: each tuned gain within [g0/{}, g0*{}] of {}; adaptation gains untouched.\n"
+        "# Method: deterministic compass search on log(g/g0), steps x2 halved to x1.01; {} evaluations.\n"
+        "# Result: spectral radius {:.9f} -> {:.9f}; continuous rightmost mode {:.4g}{:+.4g}j rad/s,\n"
+        "#   fastest |lambda| {:.4g} 1/s. Changes:\n",
+        o->scenario, o->out, o->rate, o->scheme, o->max_factor, o->rate, DiscretisationName(opt.scheme),
+        o->max_factor, o->max_factor, o->scenario, t.evaluations, t.start_radius, t.radius,
+        t.continuous.rightmost.real(), t.continuous.rightmost.imag(), t.continuous.fastest);
+    for (const auto& c : t.changes) header += "#   " + c + "\n";
+    const std::string tmp = o->out + ".tmp-" + std::to_string(::getpid());
+    {
+      std::ofstream f(tmp);
+      f << header << em.c_str() << "\n";
+      if (!f.flush()) throw std::runtime_error(tmp + ": write failed");
+    }
+    fs::rename(tmp, o->out);
+    std::cout << header;
+    return t.radius < 1 ? 0 : 1;
+  };
+}
+
+}  // namespace rlfj::cli

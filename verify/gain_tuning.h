@@ -1,0 +1,49 @@
+#ifndef RLFJ_VERIFY_GAIN_TUNING_H_
+#define RLFJ_VERIFY_GAIN_TUNING_H_
+
+#include <string>
+#include <vector>
+
+#include "runtime/psfb_gains.h"
+#include "runtime/robot_model.h"
+#include "verify/gain_analysis.h"
+
+namespace rlfj {
+
+// A reproducible local search for PSFB gains that make the *sampled-data*
+// loop stable, starting from a given set (Table II):
+//   objective   the spectral radius of the sampled-data loop linearised at rest
+//               (LineariseSampledData at `sample_rate` with `scheme`, neutral
+//               adaptation modes excluded);
+//   constraints each tuned gain stays within [g0 / max_factor, g0 · max_factor]
+//               of its starting value; the adaptation gains and initial
+//               estimates are not touched;
+//   method      deterministic compass search on log(g / g0): coordinates in a
+//               fixed order, steps of ×2 halved down to ×1.01 when a sweep finds
+//               no improvement.
+// The search stops early once the radius is below `target_radius`.
+struct TuningOptions {
+  double sample_rate = 2500;
+  Discretisation scheme = Discretisation::kForwardEuler;
+  std::vector<std::string> blocks = {"k",    "Psi",  "k_L",  "k_m",  "alpha1", "alpha2", "alpha3", "k_f1",
+                                     "k_f2", "k_n2", "k_n3", "k_n4", "k_n5",   "k_n6"};
+  double max_factor = 10;
+  double target_radius = 0;  // 0: run until the step is below ×1.01
+  int max_evaluations = 4000;
+};
+
+struct TuningResult {
+  PsfbGainMap gains;
+  double start_radius = 0, radius = 0;
+  Linearisation continuous;      // of the tuned set, at rest
+  SampledLinearisation sampled;  // of the tuned set
+  int evaluations = 0;
+  std::vector<std::string> changes;  // "k[1]: 1.625 -> 0.40625", for the record
+};
+
+TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const std::vector<double>& q_d0,
+                       const TuningOptions& options = {});
+
+}  // namespace rlfj
+
+#endif  // RLFJ_VERIFY_GAIN_TUNING_H_
