@@ -4,7 +4,8 @@ find_package(orocos_kdl REQUIRED)
 
 # Speed is measured at full optimisation for this machine; the flags are set on
 # the bench targets only, the libraries keep the project's.
-set(RLFJ_BENCH_OPTIONS -O3 -march=native)
+# -Wno-maybe-uninitialized: GCC 12 false positive inside avx512fintrin.h (Eigen at -march=native).
+set(RLFJ_BENCH_OPTIONS -O3 -march=native -Wno-maybe-uninitialized)
 
 # model_bench compiles generated/puma560/model.hpp itself (the direct calls);
 # the registry's copy in rlfj_robots keeps the project's -O2.
@@ -21,3 +22,17 @@ target_compile_options(codegen_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
 target_compile_definitions(codegen_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
 target_link_libraries(codegen_bench PRIVATE benchmark::benchmark rlfj_codegen)
 
+# The generated PSFB controller per call, next to the plant's right-hand side.
+add_executable(controller_bench controller_bench.cc)
+target_include_directories(controller_bench PRIVATE ${RLFJ_SOURCE_ROOT})
+target_compile_options(controller_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
+target_compile_definitions(controller_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
+target_link_libraries(controller_bench PRIVATE benchmark::benchmark rlfj_verify rlfj_runtime nlohmann_json::nlohmann_json)
+
+# Closed-loop simulation speed (runtime/simulator.h): the 60 s imi2 rigid_pd
+# scenario, continuous and sampled at 2.5 kHz.
+add_executable(sim_bench sim_bench.cc)
+target_include_directories(sim_bench PRIVATE ${RLFJ_SOURCE_ROOT})
+target_compile_options(sim_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
+target_compile_definitions(sim_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
+target_link_libraries(sim_bench PRIVATE benchmark::benchmark rlfj_sim)

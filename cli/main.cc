@@ -4,6 +4,7 @@
 #include "cli/codegen_command.h"
 #include "cli/eval_command.h"
 #include "cli/run_guarded.h"
+#include "cli/simulate_command.h"
 #include "cli/tune_command.h"
 #include "cli/verify_command.h"
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
       rlfj::cli::AddVerifyCommand(app),
       rlfj::cli::AddEvalCommand(app),
       rlfj::cli::AddTuneCommand(app),
+      rlfj::cli::AddSimulateCommand(app),
   };
   CLI11_PARSE(app, argc, argv);
   return rlfj::cli::RunGuarded([&]() -> int {

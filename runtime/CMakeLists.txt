@@ -60,3 +60,27 @@ add_library(rlfj_runtime psfb_controller.cc psfb_gains.cc)
 target_include_directories(rlfj_runtime PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_runtime PUBLIC rlfj_robots Eigen3::Eigen)
 
+# Simulation runtime (issue 4): plant of eq. (1), desired trajectories, the
+# CVODE closed loop (continuous and sampled-data), baseline controllers, the
+# controller registry, scenarios and run folders.
+find_package(SUNDIALS 6 REQUIRED CONFIG)
+add_library(rlfj_sim
+  controller_registry.cc
+  csv_log.cc
+  feedforward.cc
+  plant.cc
+  plots.cc
+  rigid_pd.cc
+  run_summary.cc
+  run_folder.cc
+  scenario.cc
+  simulator.cc
+  trajectory.cc
+  yaml_field.cc)
+target_include_directories(rlfj_sim PUBLIC ${RLFJ_SOURCE_ROOT})
+target_compile_definitions(rlfj_sim PRIVATE RLFJ_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rlfj_sim
+  PUBLIC rlfj_runtime yaml-cpp
+  PRIVATE rlfj_codegen fmt::fmt nlohmann_json::nlohmann_json
+          SUNDIALS::cvode_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::nvecserial_shared)

@@ -32,3 +32,9 @@ rlfj_add_test(kdl_reference_test SOURCES kdl_reference_test.cc
   LIBS rlfj_codegen rlfj_runtime yaml-cpp ${orocos_kdl_LIBRARIES})
 rlfj_add_test(description_test SOURCES description_test.cc LIBS rlfj_codegen)
 
+# Simulation runtime (issue 4).
+rlfj_add_test(trajectory_test SOURCES trajectory_test.cc LIBS rlfj_sim)
+rlfj_add_test(plant_test SOURCES plant_test.cc LIBS rlfj_sim)
+rlfj_add_test(simulator_test SOURCES simulator_test.cc LIBS rlfj_sim)
+rlfj_add_test(scenario_test SOURCES scenario_test.cc LIBS rlfj_sim)
+rlfj_add_test(run_folder_test SOURCES run_folder_test.cc LIBS rlfj_sim nlohmann_json::nlohmann_json)

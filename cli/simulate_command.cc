@@ -1,0 +1,110 @@
+#include "cli/simulate_command.h"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/run_folder.h"
+#include "runtime/scenario.h"
+
+namespace rlfj::cli {
+namespace {
+
+// Progress on stderr: a redrawn bar on a terminal, otherwise one plain line
+// per 10 % (logs and CI output stay readable).
+class Progress {
+ public:
+  Progress() : tty_(isatty(STDERR_FILENO) != 0) {}
+  void operator()(double t, double t0, double t1) {
+    const double f = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+    if (tty_) {
+      const int width = 40, filled = static_cast<int>(f * width + 0.5);
+      if (filled == last_ && f < 1.0) return;
+      last_ = filled;
+      fmt::print(stderr, "\r[{}{}] {:3.0f}%  t = {:.2f} / {:.2f} s", std::string(filled, '#'),
+                 std::string(width - filled, '.'), 100 * f, t, t1);
+      if (f >= 1.0) fmt::print(stderr, "\n"), done_ = true;
+    } else {
+      const int decile = static_cast<int>(f * 10 + 1e-9);
+      if (decile == last_) return;
+      last_ = decile;
+      fmt::print(stderr, "rlfj simulate: {:3d}%  t = {:.2f} s\n", 10 * decile, t);
+    }
+  }
+  void Finish() {
+    if (tty_ && last_ >= 0 && !done_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  bool tty_;
+  bool done_ = false;
+  int last_ = -1;
+};
+
+int Simulate(const std::string& scenario_path, const std::string& run_dir, bool force, bool plots) {
+  Scenario s = LoadScenario(scenario_path);
+  s.plots = s.plots && plots;
+  RunOptions o;
+  o.force = force;
+  auto progress = std::make_shared<Progress>();
+  o.progress = [progress](double t, double t0, double t1) { (*progress)(t, t0, t1); };
+  const RunOutcome out = RunScenario(s, run_dir, o);
+  progress->Finish();
+  const SimulationResult& r = out.result;
+  const IntegratorStats& st = r.stats;
+  fmt::print("rlfj simulate: {} -> {} ({}, {:.3g} s simulated in {:.3g} s wall)\n", scenario_path, run_dir,
+             r.ok ? "ok" : "FAILED", r.t_reached - s.options.t0, r.wall_seconds);
+  fmt::print("  CVODE: {} steps, {} RHS, {} Jacobians, {} error-test failures, {} convergence failures", st.steps,
+             st.rhs_evals, st.jac_evals, st.err_test_fails, st.nonlin_conv_fails);
+  if (st.reinits) fmt::print(", {} re-inits ({:.3g} s)", st.reinits, st.reinit_seconds);
+  fmt::print("\n");
+  if (out.has_summary)
+    for (size_t i = 0; i < out.summary.joints.size(); ++i)
+      fmt::print("  link {}: max steady-state |e| {:.4g} deg, max |u| {:.4g} N m, "
+                 "exact feedforward max |u_ff| {:.4g} N m\n",
+                 i + 1, out.summary.joints[i].max_abs_error_ss_deg, out.summary.joints[i].max_abs_u,
+                 out.feedforward.max_abs_u_ff[i]);
+  if (!out.plot_warning.empty()) fmt::print(stderr, "rlfj simulate: warning: {}\n", out.plot_warning);
+  if (!r.ok) {
+    fmt::print(stderr, "rlfj: error: simulation failed: {}\n", r.message);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddSimulateCommand(CLI::App& app) {
+  struct Options {
+    std::string scenario, run_dir;
+    std::vector<std::string> run_dirs;
+    bool force = false, no_plots = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* sim = app.add_subcommand("simulate", "run a scenario (closed loop with CVODE) into a run folder");
+  sim->add_option("scenario", o->scenario, "scenario (scenarios/X.yaml)")->required()->check(CLI::ExistingFile);
+  sim->add_option("-o,--output", o->run_dir, "run folder (log.csv, meta.json, summary.md, plots/)")->required();
+  sim->add_flag("--force", o->force, "replace the results in a non-empty run folder");
+  sim->add_flag("--no-plots", o->no_plots, "do not run gnuplot");
+
+  auto* report = app.add_subcommand("report", "rebuild summary.md and plots of existing run folders from log.csv");
+  report->add_option("run_dirs", o->run_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
+  report->add_flag("--no-plots", o->no_plots, "do not run gnuplot");
+
+  return [o, sim, report]() -> int {
+    if (*sim) return Simulate(o->scenario, o->run_dir, o->force, !o->no_plots);
+    if (!*report) return -1;
+    for (const std::string& dir : o->run_dirs) {
+      const std::string warning = RebuildReport(dir, !o->no_plots);
+      fmt::print("rlfj report: {}/summary.md\n", dir);
+      if (!warning.empty()) fmt::print(stderr, "rlfj report: warning: {}: {}\n", dir, warning);
+    }
+    return 0;
+  };
+}
+
+}  // namespace rlfj::cli

@@ -1,0 +1,111 @@
+#include "runtime/controller_registry.h"
+
+#include <map>
+#include <mutex>
+
+#include "codegen/input_error.h"
+#include "runtime/psfb_controller.h"
+#include "runtime/psfb_gains.h"
+#include "runtime/rigid_pd.h"
+
+namespace rlfj {
+namespace {
+
+struct Registry {
+  std::mutex mutex;
+  std::map<std::string, ControllerFactory> factories;
+};
+
+Registry& TheRegistry() {
+  static Registry* registry = [] {
+    auto* r = new Registry;
+    r->factories["rigid_pd"] = MakeRigidPd;
+    r->factories["psfb"] = MakePsfb;
+    r->factories["emk"] = MakeEmk;
+    return r;
+  }();
+  return *registry;
+}
+
+}  // namespace
+
+void RegisterController(const std::string& name, ControllerFactory factory) {
+  Registry& r = TheRegistry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  r.factories[name] = std::move(factory);
+}
+
+std::vector<std::string> ControllerNames() {
+  Registry& r = TheRegistry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  std::vector<std::string> names;
+  for (const auto& [name, f] : r.factories) names.push_back(name);
+  return names;
+}
+
+std::unique_ptr<Controller> MakeController(const std::string& name, const RobotModel& robot,
+                                           const YamlField& gains) {
+  ControllerFactory factory;
+  {
+    Registry& r = TheRegistry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    if (const auto it = r.factories.find(name); it != r.factories.end()) factory = it->second;
+  }
+  if (!factory) {
+    std::string known;
+    for (const auto& n : ControllerNames()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(gains.file(), gains.line(), "controller.name",
+                     "unknown controller '" + name + "' (known: " + known + ")");
+  }
+  return factory(robot, gains);
+}
+
+std::unique_ptr<Controller> MakeRigidPd(const RobotModel& robot, const YamlField& gains) {
+  gains.CheckKeys({"K_p", "K_d", "tau", "feedforward"});
+  const size_t n = static_cast<size_t>(robot.dof);
+  RigidPdGains g;
+  g.K_p = gains.Require("K_p").AsPositiveVector(n);
+  g.K_d = gains.Require("K_d").AsPositiveVector(n);
+  g.tau = gains["tau"].present() ? gains["tau"].AsPositiveVector(n) : std::vector<double>(n, 0.002);
+  if (gains["feedforward"].present()) {
+    static const std::map<std::string, RigidPdFeedforward> kModes = {{"none", RigidPdFeedforward::kNone},
+                                                                    {"gravity", RigidPdFeedforward::kGravity},
+                                                                    {"rigid", RigidPdFeedforward::kRigid},
+                                                                    {"flexible", RigidPdFeedforward::kFlexible}};
+    g.feedforward = kModes.at(gains["feedforward"].AsChoice({"none", "gravity", "rigid", "flexible"}));
+  }
+  return std::make_unique<RigidPdController>(robot, std::move(g));
+}
+
+namespace {
+
+std::vector<double> PackedPsfbGains(const RobotModel& robot, const YamlField& gains) {
+  PsfbGainMap map;
+  for (const std::string& key : gains.Keys()) {
+    const YamlField v = gains[key];
+    try {
+      map[key] = v.node().IsSequence() ? v.node().as<std::vector<double>>() : std::vector<double>{v.node().as<double>()};
+    } catch (const YAML::Exception&) {
+      v.Fail("expected a number or a list of numbers");
+    }
+  }
+  try {
+    return PackPsfbGains(robot, map);
+  } catch (const std::invalid_argument& e) {
+    gains.Fail(e.what());
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> MakePsfb(const RobotModel& robot, const YamlField& gains) {
+  if (!robot.psfb.available) gains.Fail(std::string("robot '") + robot.name + "' has no generated PSFB controller");
+  return std::make_unique<PsfbController>(robot, PackedPsfbGains(robot, gains), "psfb");
+}
+
+std::unique_ptr<Controller> MakeEmk(const RobotModel& robot, const YamlField& gains) {
+  if (!robot.psfb.available) gains.Fail(std::string("robot '") + robot.name + "' has no generated PSFB controller");
+  return std::make_unique<PsfbController>(robot, EmkGains(robot, PackedPsfbGains(robot, gains)), "emk");
+}
+
+}  // namespace rlfj

@@ -1,0 +1,46 @@
+#ifndef RLFJ_RUNTIME_CONTROLLER_REGISTRY_H_
+#define RLFJ_RUNTIME_CONTROLLER_REGISTRY_H_
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/controller.h"
+#include "runtime/robot_model.h"
+#include "runtime/yaml_field.h"
+
+namespace rlfj {
+
+// Builds a controller for `robot` from the `gains` block of a scenario
+// (controller.gains). A factory checks the block's keys and values and throws
+// rlfj::InputError through YamlField for bad input.
+using ControllerFactory =
+    std::function<std::unique_ptr<Controller>(const RobotModel& robot, const YamlField& gains)>;
+
+// Adds (or replaces) the controller called `name`. The built-in controllers
+// are registered in controller_registry.cc; a new controller (psfb, emk, ...)
+// adds one line there, and tests may register their own at run time.
+void RegisterController(const std::string& name, ControllerFactory factory);
+
+// The registered names, sorted.
+std::vector<std::string> ControllerNames();
+
+// Throws InputError (at `gains`'s file and line, key "controller.name") when
+// no controller is called `name`, listing the known ones.
+std::unique_ptr<Controller> MakeController(const std::string& name, const RobotModel& robot, const YamlField& gains);
+
+// The factory of "rigid_pd": gains K_p, K_d (per joint or one value), tau
+// (dirty-derivative time constant, default 0.002 s) and feedforward (none |
+// gravity | rigid | flexible, default none).
+std::unique_ptr<Controller> MakeRigidPd(const RobotModel& robot, const YamlField& gains);
+
+// The generated adaptive PSFB controller (runtime/psfb_controller.h) with its
+// gains by block name (runtime/psfb_gains.h), and the same controller with the
+// estimates fixed at the truth and no adaptation ("emk").
+std::unique_ptr<Controller> MakePsfb(const RobotModel& robot, const YamlField& gains);
+std::unique_ptr<Controller> MakeEmk(const RobotModel& robot, const YamlField& gains);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_RUNTIME_CONTROLLER_REGISTRY_H_

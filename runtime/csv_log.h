@@ -1,0 +1,55 @@
+#ifndef RLFJ_RUNTIME_CSV_LOG_H_
+#define RLFJ_RUNTIME_CSV_LOG_H_
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "runtime/simulator.h"
+
+namespace rlfj {
+
+// Streams a simulation log to a CSV file (header line, then one line per
+// row, 15 significant digits). The file is flushed at least every
+// `flush_seconds` of wall time and when the writer is destroyed, so a run that
+// stops (or is killed) leaves a readable file with every row up to then.
+class CsvLogWriter final : public SimulationObserver {
+ public:
+  // Throws std::runtime_error when the file cannot be created.
+  explicit CsvLogWriter(const std::string& path, double flush_seconds = 0.5);
+  ~CsvLogWriter() override;
+  CsvLogWriter(const CsvLogWriter&) = delete;
+  CsvLogWriter& operator=(const CsvLogWriter&) = delete;
+
+  void Begin(const std::vector<std::string>& columns) override;
+  void Row(const std::vector<double>& values) override;
+  void Flush();
+
+ private:
+  std::FILE* file_;
+  std::string path_;
+  double flush_seconds_;
+  std::chrono::steady_clock::time_point last_flush_;
+};
+
+// A log read back: column names and rows.
+struct LogTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+
+  // Index of the column, or -1.
+  int Find(const std::string& name) const;
+  // The column's values; throws std::runtime_error naming the column when
+  // there is none.
+  std::vector<double> Column(const std::string& name) const;
+};
+
+// Reads a log written by CsvLogWriter. A last line that is incomplete (the
+// writer was killed mid-line) is dropped; any other malformed line throws
+// std::runtime_error naming the file and line.
+LogTable ReadLogCsv(const std::string& path);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_RUNTIME_CSV_LOG_H_

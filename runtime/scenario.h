@@ -1,0 +1,78 @@
+#ifndef RLFJ_RUNTIME_SCENARIO_H_
+#define RLFJ_RUNTIME_SCENARIO_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/controller.h"
+#include "runtime/plant.h"
+#include "runtime/robot_model.h"
+#include "runtime/simulator.h"
+#include "runtime/trajectory.h"
+
+namespace rlfj {
+
+// An experiment read from scenarios/*.yaml, ready to simulate.
+//
+//   name: paper_imi2                  # optional (default: the file's stem)
+//   description: free text            # optional
+//   robot: imi2                       # a generated robot (generated/<robot>)
+//   controller:
+//     name: rigid_pd                  # a registered controller (controller_registry.h)
+//     gains: {...}                    # checked by that controller's factory
+//   trajectory:
+//     type: smooth_start_chirp        # eq. (98) as printed; or smooth_start_envelope:
+//     amplitude: 1.0                  #   A, ω, c: one value or one per joint
+//     omega: 2.5                      #   (defaults 1.0 rad, 2.5 rad/s, 0.01 1/s^4)
+//     c: 0.01
+//     # type: fourier   -> omega_f: 0.4, joints: [{offset: 0, a: [..], b: [..]}, ...]
+//     # type: expression -> q_d: ["0.5*sin(2*t)", ...]  (GiNaC syntax in t)
+//   duration: 60                      # s (t0: 0 by default)
+//   mode: continuous                  # or sampled
+//   sample_rate: 2500                 # Hz        } sampled mode only
+//   controller_discretisation: euler  # or exact  }
+//   measurement:                      #           }
+//     link_counts_per_rev: 20000      #           } (0 = exact)
+//     motor_counts_per_rev: 0         #           }
+//     link_noise_std: 0               # rad       }
+//     motor_noise_std: 0              # rad       }
+//     seed: 1                         #           }
+//   torque_limit: [50, 10]            # N m       }
+//   initial_state: {q: [..], qdot: [..], q_m: [..], q_mdot: [..]}  # any subset; the rest
+//                                     # from the desired motion (see InitialState)
+//   tolerances: {rtol: 1e-10, atol: 1e-10, max_steps: 200000}    # atol: one value or one
+//                                     # per closed-loop state
+//   plant:                            # overrides of the true plant (mismatch studies)
+//     theta: {t4: 0.8}                # by parameter name
+//     J: [..]                         # B, K_m likewise; one value or one per joint
+//   outputs: {log_rate: 100, steady_state_window: 10, plots: true}
+struct Scenario {
+  std::string file;         // as given, for messages
+  std::string source_text;  // the YAML, echoed into meta.json
+  std::string name, description;
+  const RobotModel* robot = nullptr;
+  std::string controller_name;
+  std::shared_ptr<const Controller> controller;
+  std::string trajectory_type;
+  std::shared_ptr<const Trajectory> trajectory;
+  PlantParameters plant;                 // truth with the overrides applied
+  std::vector<std::string> overridden;   // e.g. "theta.t4", "K_m"
+  InitialState initial;
+  SimulationOptions options;
+  double steady_state_window = 10;  // s, for the Table I "maximum steady-state" figures
+  bool plots = true;
+};
+
+// Reads and checks a scenario. Throws InputError naming the file, the line
+// and the key for malformed YAML, unknown keys, missing keys, bad values,
+// unknown robots/controllers/trajectory types, sampled-only keys in
+// continuous mode, and sizes that do not match the robot.
+Scenario LoadScenario(const std::string& path);
+
+// The same from text; `file` is used in messages and as the default name.
+Scenario ParseScenario(const std::string& text, const std::string& file);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_RUNTIME_SCENARIO_H_

@@ -1,0 +1,557 @@
+#include "runtime/simulator.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <fmt/core.h>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "runtime/feedforward.h"
+
+namespace rlfj {
+namespace {
+
+using Complex = std::complex<double>;
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// Complex-step size: the derivative is Im f(x + ih)/h with no subtraction, so
+// h can be far below rounding; 1e-50 keeps products of two perturbations
+// (h² = 1e-100) far from underflow.
+constexpr double kComplexStep = 1e-50;
+
+// The closed-loop vector field that CVODE integrates. State X = (x_plant,
+// x_c) when the controller state is integrated with the plant, X = x_plant
+// otherwise. It is CVODE's user data.
+class ClosedLoop {
+ public:
+  ClosedLoop(const Plant& plant, const Controller& controller, const Trajectory& trajectory,
+             bool integrate_controller, bool held)
+      : plant_(plant),
+        controller_(controller),
+        trajectory_(trajectory),
+        n_(plant.dof()),
+        nc_(controller.num_states()),
+        integrate_controller_(integrate_controller),
+        held_(held) {}
+
+  int size() const { return 4 * n_ + (integrate_controller_ ? nc_ : 0); }
+
+  // CVODE right-hand side: 0 on success, 1 (recoverable: CVODE retries with a
+  // smaller step) on a controller status error or a non-finite value, with
+  // the reason kept in error().
+  int Rhs(double t, const double* X, double* X_dot) {
+    if (stalled_) return -1;
+    trajectory_.Evaluate(t, &jet_);
+    if (!Field(t, jet_, X, X_dot, &u_, &xc_dot_)) return 1;
+    for (int i = 0; i < size(); ++i)
+      if (!std::isfinite(X_dot[i])) {
+        SetError(t, fmt::format("non-finite derivative of state {}", i));
+        return 1;
+      }
+    return 0;
+  }
+
+  // Column j of ∂F/∂X is Im F(X + i h e_j)/h: exact to rounding, because F
+  // is evaluated by the holomorphic extensions of the plant, trajectory and
+  // controller (no differences are taken).
+  int Jacobian(double t, const double* X, SUNMatrix J) {
+    trajectory_.Evaluate(t, &jet_);
+    for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
+    const int N = size();
+    Xc_.assign(X, X + N);
+    Xc_dot_.resize(static_cast<size_t>(N));
+    for (int j = 0; j < N; ++j) {
+      Xc_[j] = Complex(X[j], kComplexStep);
+      const bool ok = Field(t, jet_c_, Xc_.data(), Xc_dot_.data(), &uc_, &xc_dot_c_);
+      ++complex_evals;
+      Xc_[j] = X[j];
+      if (!ok) return 1;
+      double* col = SUNDenseMatrix_Column(J, j);
+      for (int i = 0; i < N; ++i) col[i] = Xc_dot_[i].imag() / kComplexStep;
+    }
+    return 0;
+  }
+
+  const std::string& error() const { return error_; }
+
+  // CVODE warned that t + h = t: the step has underflowed. If the controller
+  // reported a status error since the last output, CVODE is creeping up to
+  // the time the controller fails at (every step across it is rejected, and
+  // the step shrinks until it no longer moves t): make the next evaluation
+  // unrecoverable so that the run stops there instead of taking max_steps
+  // null steps. (Status errors are recoverable otherwise, because a Newton
+  // iterate may leave the controller's domain although the solution does not.)
+  void OnStepUnderflow() {
+    if (status_error_) stalled_ = true;
+  }
+  // Called before each output interval (see OnStepUnderflow).
+  void ClearStatusError() { status_error_ = false; }
+
+  // Held inputs of sampled-data mode (set before each period).
+  std::vector<double> u_held, q_held, q_m_held;
+  long complex_evals = 0;
+
+ private:
+  void SetError(double t, const std::string& why) { error_ = fmt::format("t = {:.9g} s: {}", t, why); }
+
+  bool StatusOk(double t, const ControllerStatus& s) {
+    if (!s.ok) {
+      SetError(t, "controller '" + controller_.name() + "': " + s.message);
+      status_error_ = true;
+    }
+    return s.ok;
+  }
+
+  template <typename S>
+  bool Field(double t, const TrajectoryJet<S>& jet, const S* X, S* X_dot, std::vector<S>* u, std::vector<S>* xc_dot) {
+    u->resize(static_cast<size_t>(n_));
+    xc_dot->resize(static_cast<size_t>(nc_));
+    const S* x_c = X + 4 * n_;
+    if (!held_) {
+      if (!StatusOk(t, controller_.Evaluate(t, jet, X, X + 2 * n_, x_c, u->data(), xc_dot->data()))) return false;
+    } else {
+      u->assign(u_held.begin(), u_held.end());
+      if (integrate_controller_) {
+        std::vector<S> q(q_held.begin(), q_held.end()), q_m(q_m_held.begin(), q_m_held.end()), u_int(u->size());
+        if (!StatusOk(t, controller_.Evaluate(t, jet, q.data(), q_m.data(), x_c, u_int.data(), xc_dot->data())))
+          return false;
+      }
+    }
+    plant_.Derivative(X, u->data(), X_dot);
+    if (integrate_controller_)
+      for (int i = 0; i < nc_; ++i) X_dot[4 * n_ + i] = (*xc_dot)[i];
+    return true;
+  }
+
+  const Plant& plant_;
+  const Controller& controller_;
+  const Trajectory& trajectory_;
+  const int n_, nc_;
+  const bool integrate_controller_, held_;
+  std::string error_;
+  bool status_error_ = false, stalled_ = false;
+  // Scratch, reused across calls.
+  TrajectoryJet<double> jet_;
+  TrajectoryJet<Complex> jet_c_;
+  std::vector<double> u_, xc_dot_;
+  std::vector<Complex> Xc_, Xc_dot_, uc_, xc_dot_c_;
+};
+
+int RhsFn(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+  return static_cast<ClosedLoop*>(data)->Rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+int JacFn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
+  return static_cast<ClosedLoop*>(data)->Jacobian(t, N_VGetArrayPointer(y), J);
+}
+
+// What CVODE's error handler writes to: the last error message, and the loop
+// to tell about step-size underflow.
+struct ErrorSink {
+  std::string message;
+  ClosedLoop* loop;
+};
+
+void ErrHandler(int code, const char* module, const char* function, char* msg, void* data) {
+  auto* sink = static_cast<ErrorSink*>(data);
+  if (code == CV_WARNING) {
+    // During integration CVODE warns about "t + h = t" (the step underflowed).
+    sink->loop->OnStepUnderflow();
+    return;
+  }
+  sink->message = fmt::format("{} {}: {}", module, function, msg);
+}
+
+// One CVODE integrator (BDF, Newton, dense direct solver, complex-step
+// Jacobian) over a ClosedLoop, released on destruction.
+class Integrator {
+ public:
+  Integrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o)
+      : N_(loop->size()), loop_(loop), errors_{"", loop} {
+    try {
+      Check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
+      y_ = N_VNew_Serial(N_, ctx_);
+      for (int i = 0; i < N_; ++i) NV_Ith_S(y_, i) = X0[i];
+      mem_ = CVodeCreate(CV_BDF, ctx_);
+      if (!mem_) throw std::runtime_error("CVodeCreate failed");
+      Check(CVodeSetErrHandlerFn(mem_, ErrHandler, &errors_), "CVodeSetErrHandlerFn");
+      Check(CVodeInit(mem_, RhsFn, t0, y_), "CVodeInit");
+      Check(CVodeSetUserData(mem_, loop), "CVodeSetUserData");
+      if (o.atol.size() == 1) {
+        Check(CVodeSStolerances(mem_, o.rtol, o.atol[0]), "CVodeSStolerances");
+      } else {
+        atol_ = N_VNew_Serial(N_, ctx_);
+        for (int i = 0; i < N_; ++i) NV_Ith_S(atol_, i) = o.atol[i];
+        Check(CVodeSVtolerances(mem_, o.rtol, atol_), "CVodeSVtolerances");
+      }
+      A_ = SUNDenseMatrix(N_, N_, ctx_);
+      LS_ = SUNLinSol_Dense(y_, A_, ctx_);
+      Check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
+      Check(CVodeSetJacFn(mem_, JacFn), "CVodeSetJacFn");
+      Check(CVodeSetMaxNumSteps(mem_, o.max_steps), "CVodeSetMaxNumSteps");
+    } catch (...) {
+      Release();
+      throw;
+    }
+  }
+  ~Integrator() { Release(); }
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  double* state() { return N_VGetArrayPointer(y_); }
+  const std::string& cvode_message() const { return errors_.message; }
+
+  // Advances to tout (CV_NORMAL: CVODE steps past tout where allowed and
+  // interpolates). Returns CVODE's flag; t receives the time reached.
+  int Advance(double tout, double* t, IntegratorStats* stats) {
+    loop_->ClearStatusError();
+    const auto start = Clock::now();
+    const int flag = CVode(mem_, tout, y_, t, CV_NORMAL);
+    stats->integrate_seconds += Seconds(Clock::now() - start);
+    return flag;
+  }
+
+  // Restarts at (t, y) with the current contents of state(); CVODE's
+  // counters restart from zero, so the caller adds them up first.
+  void ReInit(double t, IntegratorStats* stats) {
+    const auto start = Clock::now();
+    Check(CVodeReInit(mem_, t, y_), "CVodeReInit");
+    stats->reinit_seconds += Seconds(Clock::now() - start);
+    ++stats->reinits;
+  }
+
+  void SetStopTime(double t) { Check(CVodeSetStopTime(mem_, t), "CVodeSetStopTime"); }
+
+  // Adds CVODE's counters since the last (re)initialisation to stats.
+  void AddCounters(IntegratorStats* s) const {
+    long v = 0;
+    CVodeGetNumSteps(mem_, &v), s->steps += v;
+    CVodeGetNumRhsEvals(mem_, &v), s->rhs_evals += v;
+    CVodeGetNumJacEvals(mem_, &v), s->jac_evals += v;
+    CVodeGetNumErrTestFails(mem_, &v), s->err_test_fails += v;
+    CVodeGetNumNonlinSolvIters(mem_, &v), s->nonlin_iters += v;
+    CVodeGetNumNonlinSolvConvFails(mem_, &v), s->nonlin_conv_fails += v;
+    CVodeGetNumLinSolvSetups(mem_, &v), s->lin_setups += v;
+  }
+
+ private:
+  void Release() {
+    if (mem_) CVodeFree(&mem_);
+    if (LS_) SUNLinSolFree(LS_);
+    if (A_) SUNMatDestroy(A_);
+    if (atol_) N_VDestroy(atol_);
+    if (y_) N_VDestroy(y_);
+    if (ctx_) SUNContext_Free(&ctx_);
+  }
+  static void Check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(fmt::format("{} failed: {}", what, CVodeGetReturnFlagName(flag)));
+  }
+
+  int N_;
+  ClosedLoop* loop_;
+  SUNContext ctx_ = nullptr;
+  N_Vector y_ = nullptr, atol_ = nullptr;
+  SUNMatrix A_ = nullptr;
+  SUNLinearSolver LS_ = nullptr;
+  void* mem_ = nullptr;
+  ErrorSink errors_;
+};
+
+std::string CvodeFailure(int flag, double t, const Integrator& integ, const ClosedLoop& loop) {
+  std::string s = fmt::format("CVODE failed at t = {:.9g} s: {}", t, CVodeGetReturnFlagName(flag));
+  if (!integ.cvode_message().empty()) s += " (" + integ.cvode_message() + ")";
+  if (!loop.error().empty()) s += "; last vector-field error: " + loop.error();
+  return s;
+}
+
+// Encoder/resolver model of MeasurementModel.
+class Sensor {
+ public:
+  explicit Sensor(const MeasurementModel& m) : m_(m), rng_(m.noise_seed) {}
+  void Measure(int n, const double* q, const double* q_m, double* q_meas, double* q_m_meas) {
+    for (int i = 0; i < n; ++i) {
+      q_meas[i] = Sample(q[i], m_.link_counts_per_rev, m_.link_noise_std);
+      q_m_meas[i] = Sample(q_m[i], m_.motor_counts_per_rev, m_.motor_noise_std);
+    }
+  }
+
+ private:
+  double Sample(double x, double counts, double sigma) {
+    if (counts > 0) {
+      const double quantum = 2.0 * std::numbers::pi / counts;
+      x = quantum * std::round(x / quantum);
+    }
+    if (sigma > 0) x += sigma * normal_(rng_);
+    return x;
+  }
+  MeasurementModel m_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_;
+};
+
+bool AllFinite(const double* v, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+void Validate(const Plant& plant, const Controller& controller, const Trajectory& trajectory,
+              const SimulationOptions& o, int N) {
+  const int n = plant.dof();
+  if (controller.dof() != n || trajectory.dof() != n)
+    throw std::invalid_argument(fmt::format("simulate: plant has {} joints, controller {}, trajectory {}", n,
+                                            controller.dof(), trajectory.dof()));
+  if (!(o.t_final > o.t0)) throw std::invalid_argument("simulate: t_final must be after t0");
+  if (!(o.output_interval > 0)) throw std::invalid_argument("simulate: output_interval must be positive");
+  if (!(o.rtol > 0)) throw std::invalid_argument("simulate: rtol must be positive");
+  if (o.atol.size() != 1 && static_cast<int>(o.atol.size()) != N)
+    throw std::invalid_argument(fmt::format("simulate: atol needs 1 or {} entries, got {}", N, o.atol.size()));
+  for (double a : o.atol)
+    if (!(a > 0)) throw std::invalid_argument("simulate: atol must be positive");
+  if (o.max_steps < 1) throw std::invalid_argument("simulate: max_steps must be positive");
+  if (o.mode == SimulationMode::kSampledData) {
+    if (!(o.sample_rate > 0)) throw std::invalid_argument("simulate: sample_rate must be positive");
+    if (!o.torque_limit.empty() && static_cast<int>(o.torque_limit.size()) != n)
+      throw std::invalid_argument("simulate: torque_limit needs one entry per joint");
+    for (double l : o.torque_limit)
+      if (!(l > 0)) throw std::invalid_argument("simulate: torque_limit must be positive");
+    const MeasurementModel& m = o.measurement;
+    if (m.link_counts_per_rev < 0 || m.motor_counts_per_rev < 0 || m.link_noise_std < 0 || m.motor_noise_std < 0)
+      throw std::invalid_argument("simulate: encoder counts and noise levels must be non-negative");
+  }
+}
+
+// Plant state at t0, defaults from the desired motion.
+std::vector<double> InitialPlantState(const Plant& plant, const TrajectoryJet<double>& jet0, const InitialState& init) {
+  const size_t n = static_cast<size_t>(plant.dof());
+  MotorFeedforward<double> ff;
+  FlexibleJointFeedforward(plant.robot(), plant.parameters()).Evaluate(jet0, &ff);
+  const std::vector<double>* defaults[4] = {&jet0[0], &jet0[1], &ff.q_md, &ff.qdot_md};
+  const std::vector<double>* given[4] = {&init.q, &init.qdot, &init.q_m, &init.q_mdot};
+  static const char* kNames[4] = {"q", "qdot", "q_m", "q_mdot"};
+  std::vector<double> x;
+  for (int b = 0; b < 4; ++b) {
+    const std::vector<double>& v = given[b]->empty() ? *defaults[b] : *given[b];
+    if (v.size() != n)
+      throw std::invalid_argument(fmt::format("simulate: initial {} needs {} entries", kNames[b], n));
+    x.insert(x.end(), v.begin(), v.end());
+  }
+  return x;
+}
+
+// Assembles log rows.
+class RowBuilder {
+ public:
+  RowBuilder(int n, bool sampled) : n_(n), sampled_(sampled) {}
+  const std::vector<double>& Build(double t, const TrajectoryJet<double>& jet, const double* x_plant,
+                                   const double* u, const double* q_meas, const double* q_m_meas, const double* u_cmd,
+                                   const std::vector<double>& x_c) {
+    row_.clear();
+    row_.push_back(t);
+    const double *q = x_plant, *qdot = x_plant + n_, *q_m = x_plant + 2 * n_, *q_mdot = x_plant + 3 * n_;
+    auto put = [&](auto f) {
+      for (int i = 0; i < n_; ++i) row_.push_back(f(i));
+    };
+    put([&](int i) { return jet[0][i]; });
+    put([&](int i) { return q[i]; });
+    put([&](int i) { return q_m[i]; });
+    put([&](int i) { return jet[0][i] - q[i]; });
+    put([&](int i) { return u[i]; });
+    put([&](int i) { return q_m[i] - q[i]; });
+    put([&](int i) { return qdot[i]; });
+    put([&](int i) { return q_mdot[i]; });
+    if (sampled_) {
+      put([&](int i) { return q_meas[i]; });
+      put([&](int i) { return q_m_meas[i]; });
+      put([&](int i) { return u_cmd[i]; });
+    }
+    row_.insert(row_.end(), x_c.begin(), x_c.end());
+    return row_;
+  }
+
+ private:
+  int n_;
+  bool sampled_;
+  std::vector<double> row_;
+};
+
+struct RunContext {
+  const Plant& plant;
+  const Controller& controller;
+  const Trajectory& trajectory;
+  const SimulationOptions& o;
+  SimulationObserver* observer;
+  std::vector<double> x_plant0;
+};
+
+SimulationResult RunContinuous(const RunContext& c) {
+  const int n = c.plant.dof(), nc = c.controller.num_states();
+  SimulationResult r;
+  ClosedLoop loop(c.plant, c.controller, c.trajectory, /*integrate_controller=*/true, /*held=*/false);
+  std::vector<double> X0 = c.x_plant0;
+  std::vector<double> x_c(static_cast<size_t>(nc));
+  TrajectoryJet<double> jet = c.trajectory.At(c.o.t0);
+  c.controller.InitialState(c.o.t0, jet, X0.data(), X0.data() + 2 * n, x_c.data());
+  X0.insert(X0.end(), x_c.begin(), x_c.end());
+
+  Integrator integ(&loop, c.o.t0, X0, c.o);
+  integ.SetStopTime(c.o.t_final);
+  RowBuilder rows(n, false);
+  std::vector<double> u(static_cast<size_t>(n)), xc_dot(static_cast<size_t>(nc));
+
+  // Logs the state at t; false (with r.message) if it is not a valid state.
+  auto log = [&](double t, const double* X) {
+    c.trajectory.Evaluate(t, &jet);
+    x_c.assign(X + 4 * n, X + 4 * n + nc);
+    const ControllerStatus s = c.controller.Evaluate(t, jet, X, X + 2 * n, x_c.data(), u.data(), xc_dot.data());
+    if (!s.ok) {
+      r.message = fmt::format("t = {:.9g} s: controller '{}': {}", t, c.controller.name(), s.message);
+      return false;
+    }
+    if (!AllFinite(X, X0.size()) || !AllFinite(u.data(), u.size())) {
+      r.message = fmt::format("t = {:.9g} s: non-finite state or torque", t);
+      return false;
+    }
+    if (c.observer) {
+      c.observer->Row(rows.Build(t, jet, X, u.data(), nullptr, nullptr, nullptr, x_c));
+      c.observer->Progress(t);
+    }
+    r.t_reached = t;
+    return true;
+  };
+
+  const long outputs = static_cast<long>(std::ceil((c.o.t_final - c.o.t0) / c.o.output_interval - 1e-9));
+  bool ok = log(c.o.t0, integ.state());
+  for (long k = 1; ok && k <= outputs; ++k) {
+    const double tout = k == outputs ? c.o.t_final : c.o.t0 + static_cast<double>(k) * c.o.output_interval;
+    double t = 0;
+    const int flag = integ.Advance(tout, &t, &r.stats);
+    if (flag < 0) {
+      r.message = CvodeFailure(flag, t, integ, loop);
+      ok = false;
+      break;
+    }
+    ok = log(t, integ.state());
+  }
+  integ.AddCounters(&r.stats);
+  r.stats.complex_rhs_evals = loop.complex_evals;
+  r.ok = ok;
+  return r;
+}
+
+SimulationResult RunSampled(const RunContext& c) {
+  const SimulationOptions& o = c.o;
+  const int n = c.plant.dof(), nc = c.controller.num_states();
+  const bool exact = o.discretisation == ControllerDiscretisation::kExact;
+  SimulationResult r;
+  ClosedLoop loop(c.plant, c.controller, c.trajectory, /*integrate_controller=*/exact, /*held=*/true);
+  Sensor sensor(o.measurement);
+  const double T = 1.0 / o.sample_rate;
+  const long samples = static_cast<long>(std::ceil((o.t_final - o.t0) * o.sample_rate - 1e-9));
+  const long decimation = std::max(1L, std::lround(o.output_interval * o.sample_rate));
+
+  std::vector<double> q_meas(static_cast<size_t>(n)), q_m_meas(static_cast<size_t>(n));
+  std::vector<double> u_cmd(static_cast<size_t>(n)), u(static_cast<size_t>(n));
+  std::vector<double> x_c(static_cast<size_t>(nc)), xc_dot(static_cast<size_t>(nc));
+  TrajectoryJet<double> jet = c.trajectory.At(o.t0);
+  const double* x0 = c.x_plant0.data();
+  sensor.Measure(n, x0, x0 + 2 * n, q_meas.data(), q_m_meas.data());
+  c.controller.InitialState(o.t0, jet, q_meas.data(), q_m_meas.data(), x_c.data());
+
+  std::vector<double> X0 = c.x_plant0;
+  if (exact) X0.insert(X0.end(), x_c.begin(), x_c.end());
+  Integrator integ(&loop, o.t0, X0, o);
+  RowBuilder rows(n, true);
+  double* X = integ.state();
+
+  for (long k = 0;; ++k) {
+    const double t_k = k == samples ? o.t_final : o.t0 + static_cast<double>(k) * T;
+    if (k > 0) sensor.Measure(n, X, X + 2 * n, q_meas.data(), q_m_meas.data());
+    if (exact && k > 0) x_c.assign(X + 4 * n, X + 4 * n + nc);
+    c.trajectory.Evaluate(t_k, &jet);
+    const ControllerStatus s =
+        c.controller.Evaluate(t_k, jet, q_meas.data(), q_m_meas.data(), x_c.data(), u_cmd.data(), xc_dot.data());
+    if (!s.ok) {
+      r.message = fmt::format("t = {:.9g} s: controller '{}': {}", t_k, c.controller.name(), s.message);
+      break;
+    }
+    if (!AllFinite(X, static_cast<size_t>(4 * n)) || !AllFinite(u_cmd.data(), u_cmd.size()) ||
+        !AllFinite(xc_dot.data(), xc_dot.size()) || !AllFinite(x_c.data(), x_c.size())) {
+      r.message = fmt::format("t = {:.9g} s: non-finite state, torque or controller derivative", t_k);
+      break;
+    }
+    for (int i = 0; i < n; ++i)
+      u[i] = o.torque_limit.empty() ? u_cmd[i] : std::clamp(u_cmd[i], -o.torque_limit[i], o.torque_limit[i]);
+    r.t_reached = t_k;
+    r.samples = k + 1;
+    if (c.observer && (k % decimation == 0 || k == samples)) {
+      c.observer->Row(rows.Build(t_k, jet, X, u.data(), q_meas.data(), q_m_meas.data(), u_cmd.data(), x_c));
+      c.observer->Progress(t_k);
+    }
+    if (k == samples) {
+      r.ok = true;
+      break;
+    }
+
+    // Hold u_k (and y_k) over [t_k, t_k+1]; u jumps at t_k, so CVODE restarts.
+    const double t_next = k + 1 == samples ? o.t_final : o.t0 + static_cast<double>(k + 1) * T;
+    loop.u_held = u;
+    loop.q_held = q_meas;
+    loop.q_m_held = q_m_meas;
+    if (!exact)
+      for (int i = 0; i < nc; ++i) x_c[i] += (t_next - t_k) * xc_dot[i];
+    if (k > 0) integ.ReInit(t_k, &r.stats);
+    integ.SetStopTime(t_next);
+    double t = 0;
+    const int flag = integ.Advance(t_next, &t, &r.stats);
+    integ.AddCounters(&r.stats);
+    if (flag < 0) {
+      r.message = CvodeFailure(flag, t, integ, loop);
+      break;
+    }
+  }
+  r.stats.complex_rhs_evals = loop.complex_evals;
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vector<std::string>& controller_states) {
+  std::vector<std::string> c = {"t"};
+  std::vector<std::string> groups = {"q_d", "q", "q_m", "e", "u", "deflection", "qdot", "q_mdot"};
+  if (mode == SimulationMode::kSampledData) groups.insert(groups.end(), {"q_meas", "q_m_meas", "u_cmd"});
+  for (const auto& g : groups)
+    for (int i = 0; i < n; ++i) c.push_back(g + std::to_string(i + 1));
+  c.insert(c.end(), controller_states.begin(), controller_states.end());
+  return c;
+}
+
+SimulationResult Simulate(const Plant& plant, const Controller& controller, const Trajectory& trajectory,
+                          const InitialState& initial, const SimulationOptions& options,
+                          SimulationObserver* observer) {
+  const bool sampled = options.mode == SimulationMode::kSampledData;
+  const int N = plant.num_states() +
+                ((!sampled || options.discretisation == ControllerDiscretisation::kExact) ? controller.num_states()
+                                                                                           : 0);
+  Validate(plant, controller, trajectory, options, N);
+  const auto start = Clock::now();
+  RunContext c{plant, controller, trajectory, options, observer,
+               InitialPlantState(plant, trajectory.At(options.t0), initial)};
+  if (observer) observer->Begin(LogColumns(plant.dof(), options.mode, controller.state_names()));
+  SimulationResult r = sampled ? RunSampled(c) : RunContinuous(c);
+  r.wall_seconds = Seconds(Clock::now() - start);
+  return r;
+}
+
+}  // namespace rlfj

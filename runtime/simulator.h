@@ -1,0 +1,151 @@
+#ifndef RLFJ_RUNTIME_SIMULATOR_H_
+#define RLFJ_RUNTIME_SIMULATOR_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runtime/controller.h"
+#include "runtime/plant.h"
+#include "runtime/trajectory.h"
+
+namespace rlfj {
+
+enum class SimulationMode {
+  // Plant and controller states integrated together by CVODE; the controller
+  // sees the exact q, q_m at every instant.
+  kContinuous,
+  // The controller runs at the sample rate on quantised, noisy samples; u is
+  // held between samples.
+  kSampledData,
+};
+
+// How the controller state x_c is advanced over one sample period T in
+// sampled-data mode (u_k and x_c,k+1 are computed from the sample y_k).
+enum class ControllerDiscretisation {
+  // x_c,k+1 = x_c,k + T f(t_k, y_k, x_c,k): what a C controller at 2.5 kHz
+  // does, and consistent with the held torque: a filter driven by u (such as
+  // the PSFB's v0 filter, eq. 43) integrates exactly the u_k that is applied.
+  kForwardEuler,
+  // x_c over [t_k, t_k + T] integrated by CVODE (with the plant, to the same
+  // tolerances) for ẋ_c = f(t, y_k, x_c): the measurements are held as they
+  // are in the computer, t (hence q_d and its derivatives) runs on. This is
+  // the step-invariant ("ZOH-equivalent") discretisation with respect to the
+  // measured inputs and removes the discretisation error of the controller
+  // itself. Caveat: inside the period the controller's own filters see its
+  // continuous output h(t, y_k, x_c(t)), not the held u_k (the Controller
+  // interface has no input for the applied torque), and they never see
+  // saturation.
+  kExact,
+};
+
+// Measurement model of sampled-data mode: q̃ = Δ round(q/Δ) + n, Δ = 2π/counts,
+// n ~ N(0, σ²) per sample and joint. Quantisation first (the encoder counts),
+// noise after (electrical noise on the digital value is not physical for an
+// encoder; the noise models everything else). Δ round(·) places the encoder
+// zero in the middle of a count so the error is in [−Δ/2, Δ/2].
+struct MeasurementModel {
+  double link_counts_per_rev = 20000;  // BEI 5000-line encoder ×4; 0 = exact
+  double motor_counts_per_rev = 0;     // resolver; the paper does not give it; 0 = exact
+  double link_noise_std = 0;           // rad
+  double motor_noise_std = 0;          // rad
+  std::uint64_t noise_seed = 1;        // std::mt19937_64 seed; runs are deterministic
+};
+
+struct SimulationOptions {
+  SimulationMode mode = SimulationMode::kContinuous;
+  double t0 = 0;
+  double t_final = 10;
+  // Log rows every output_interval (continuous: CVODE's interpolant at those
+  // times; sampled: every round(output_interval · f_s)-th sample, at least
+  // every sample), and at t_final. The CVODE step is never capped by it.
+  double output_interval = 0.01;
+  double rtol = 1e-10;
+  // One value for every state, or one per closed-loop state (plant states
+  // first: q, q̇, q_m, q̇_m, then the controller's in its order).
+  std::vector<double> atol = {1e-10};
+  // CVODE's limit on internal steps per output interval (continuous) or per
+  // sample period (sampled).
+  long max_steps = 200000;
+
+  // Sampled-data mode only.
+  double sample_rate = 2500;  // Hz
+  ControllerDiscretisation discretisation = ControllerDiscretisation::kForwardEuler;
+  MeasurementModel measurement;
+  std::vector<double> torque_limit;  // |u_i| <= torque_limit[i]; empty: none
+};
+
+// The plant's initial state; empty vectors mean "as on the desired motion":
+// q = q_d(t0), q̇ = q̇_d(t0), q_m = q_md(t0), q̇_m = q̇_md(t0) (see
+// FlexibleJointFeedforward), so that a perfect controller has nothing to
+// correct.
+struct InitialState {
+  std::vector<double> q, qdot, q_m, q_mdot;
+};
+
+// CVODE's counters, summed over every CVodeReInit in sampled-data mode
+// (CVodeReInit resets them).
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evals = 0;            // real closed-loop vector field evaluations by CVODE
+  long jac_evals = 0;            // Jacobian evaluations (each costs one complex evaluation per state)
+  long complex_rhs_evals = 0;    // complex evaluations spent on Jacobians
+  long err_test_fails = 0;
+  long nonlin_iters = 0;
+  long nonlin_conv_fails = 0;
+  long lin_setups = 0;
+  long reinits = 0;              // CVodeReInit calls (one per sample period)
+  double reinit_seconds = 0;     // wall time inside CVodeReInit
+  double integrate_seconds = 0;  // wall time inside CVode
+};
+
+struct SimulationResult {
+  bool ok = false;
+  std::string message;  // why it stopped (empty when ok)
+  double t_reached = 0;  // last time at which the state is known good
+  long samples = 0;      // controller samples (sampled-data mode)
+  IntegratorStats stats;
+  double wall_seconds = 0;
+};
+
+// Receives the log while the simulation runs.
+class SimulationObserver {
+ public:
+  virtual ~SimulationObserver() = default;
+  // Column names, once, before the first row.
+  virtual void Begin(const std::vector<std::string>& columns) = 0;
+  // One row, in the order of Begin's columns.
+  virtual void Row(const std::vector<double>& values) = 0;
+  // Called after each row with the simulated time.
+  virtual void Progress(double /*t*/) {}
+};
+
+// Log columns, for n joints and the controller's state names:
+//   t, q_d1.., q1.., q_m1.., e1.. (q_d − q), u1.. (applied), deflection1.. (q_m − q),
+//   qdot1.., q_mdot1.., then in sampled-data mode q_meas1.., q_m_meas1.. (what the
+//   controller saw), u_cmd1.. (before saturation), then the controller states.
+std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vector<std::string>& controller_states);
+
+// Runs the closed loop of `plant` and `controller` tracking `trajectory` from
+// options.t0 to options.t_final.
+//
+// Continuous mode: CVODE (CV_BDF, Newton iteration, dense SUNLinSol_Dense)
+// on the joint state (plant, controller); the Jacobian is formed by complex
+// step through the whole closed-loop vector field (exact to rounding).
+//
+// Sampled-data mode: at each t_k = t0 + k/f_s the controller is evaluated on
+// the quantised, noisy sample; u_k (saturated) is held; the plant (and, for
+// kExact, the controller state with the sample held) is integrated by CVODE
+// to t_k+1 after CVodeReInit at t_k (u jumps there).
+//
+// Stops at the first CVODE failure, controller status error or non-finite
+// value, with result.ok = false and a message naming the time and cause;
+// rows up to then have been given to the observer. Throws
+// std::invalid_argument for inconsistent inputs (sizes, options).
+SimulationResult Simulate(const Plant& plant, const Controller& controller, const Trajectory& trajectory,
+                          const InitialState& initial, const SimulationOptions& options,
+                          SimulationObserver* observer);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_RUNTIME_SIMULATOR_H_
