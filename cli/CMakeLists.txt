@@ -16,5 +16,5 @@ target_link_libraries(rlfj PRIVATE rlfj_cli_codegen rlfj_cli fmt::fmt)
 # `rlfj simulate` and `rlfj report` (runtime/run_folder.h).
 add_library(rlfj_cli_simulate simulate_command.cc)
 target_include_directories(rlfj_cli_simulate PUBLIC ${RLFJ_SOURCE_ROOT})
-target_link_libraries(rlfj_cli_simulate PUBLIC rlfj_sim PRIVATE fmt::fmt)
+target_link_libraries(rlfj_cli_simulate PUBLIC rlfj_sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_link_libraries(rlfj PRIVATE rlfj_cli_simulate)

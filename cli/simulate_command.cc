@@ -1,6 +1,8 @@
 #include "cli/simulate_command.h"
 
 #include <fmt/core.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <cstdio>
@@ -78,11 +80,54 @@ int Simulate(const std::string& scenario_path, const std::string& run_dir, bool 
 
 }  // namespace
 
+namespace {
+
+// One row per run folder (meta.json), Table I's figures, next to the paper's.
+std::string CompareRuns(const std::vector<std::string>& dirs) {
+  std::string t =
+      "| run | controller | mode | status | simulated (s) | max ss error 1 (deg) | max ss error 2 (deg) | "
+      "max abs u 1 (N m) | max abs u 2 (N m) |\n|---|---|---|---|---:|---:|---:|---:|---:|\n"
+      "| Table I (paper, hardware) | psfb | 2.5 kHz | - | 60 | 0.09 | 0.25 | 40.0 | 3.5 |\n";
+  std::string ff;
+  for (const std::string& dir : dirs) {
+    std::ifstream in(dir + "/meta.json");
+    if (!in) throw std::runtime_error(dir + "/meta.json: cannot open (not a run folder?)");
+    const nlohmann::json m = nlohmann::json::parse(in);
+    const auto& j = m["summary"]["joints"];
+    const auto& opt = m["options"];
+    const std::string mode = opt["mode"] == "sampled"
+                                 ? fmt::format("{:g} Hz {}", opt["sample_rate"].get<double>(),
+                                               opt["controller_discretisation"].get<std::string>())
+                                 : "continuous";
+    auto cell = [&](size_t i, const char* key) {
+      return i < j.size() ? fmt::format("{:.4g}", j[i][key].get<double>()) : std::string("-");
+    };
+    t += fmt::format("| {} | {} | {} | {} | {:.4g} | {} | {} | {} | {} |\n", m["scenario"]["name"].get<std::string>(),
+                     m["controller"]["name"].get<std::string>(), mode, m["status"].get<std::string>(),
+                     m["t_reached"].get<double>(), cell(0, "max_abs_error_steady_state_deg"),
+                     cell(1, "max_abs_error_steady_state_deg"), cell(0, "max_abs_u"), cell(1, "max_abs_u"));
+    if (ff.empty() && m.contains("feedforward")) {
+      const auto& f = m["feedforward"];
+      ff = fmt::format(
+          "\nExact inverse-dynamics feedforward the trajectory of `{}` requires on the model (any controller that "
+          "tracks it applies this): max |u_ff| {:.4g} / {:.4g} N m over the run, {:.4g} / {:.4g} N m in steady "
+          "state (paper: 40.0 / 3.5 N m).\n",
+          m["scenario"]["name"].get<std::string>(), f["max_abs_u_ff"][0].get<double>(),
+          f["max_abs_u_ff"][1].get<double>(), f["max_abs_u_ff_steady_state"][0].get<double>(),
+          f["max_abs_u_ff_steady_state"][1].get<double>());
+    }
+  }
+  return t + ff;
+}
+
+}  // namespace
+
 std::function<int()> AddSimulateCommand(CLI::App& app) {
   struct Options {
     std::string scenario, run_dir;
     std::vector<std::string> run_dirs;
     bool force = false, no_plots = false;
+    std::string compare;
   };
   auto o = std::make_shared<Options>();
   auto* sim = app.add_subcommand("simulate", "run a scenario (closed loop with CVODE) into a run folder");
@@ -94,6 +139,7 @@ std::function<int()> AddSimulateCommand(CLI::App& app) {
   auto* report = app.add_subcommand("report", "rebuild summary.md and plots of existing run folders from log.csv");
   report->add_option("run_dirs", o->run_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
   report->add_flag("--no-plots", o->no_plots, "do not run gnuplot");
+  report->add_option("--compare", o->compare, "also write a comparison of the runs next to Table I (markdown) here");
 
   return [o, sim, report]() -> int {
     if (*sim) return Simulate(o->scenario, o->run_dir, o->force, !o->no_plots);
@@ -102,6 +148,11 @@ std::function<int()> AddSimulateCommand(CLI::App& app) {
       const std::string warning = RebuildReport(dir, !o->no_plots);
       fmt::print("rlfj report: {}/summary.md\n", dir);
       if (!warning.empty()) fmt::print(stderr, "rlfj report: warning: {}: {}\n", dir, warning);
+    }
+    if (!o->compare.empty()) {
+      const std::string table = CompareRuns(o->run_dirs);
+      WriteFileAtomically(o->compare, table);
+      fmt::print("{}", table);
     }
     return 0;
   };
