@@ -9,6 +9,7 @@
 #include "verify/controller_checks.h"
 #include "verify/gain_analysis.h"
 #include "verify/model_checks.h"
+#include "verify/trajectory_points.h"
 
 namespace rlfj::cli {
 std::function<int()> AddVerifyCommand(CLI::App& app) {
@@ -16,7 +17,7 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
     std::string robot;
     ModelCheckOptions model;
     ControllerCheckOptions controller;
-    std::string gains_file;
+    std::string gains_file, along;
     std::vector<double> q_d0, rates;
   };
   auto o = std::make_shared<Options>();
@@ -33,6 +34,8 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
   controller->add_option("robot", o->robot, "generated robot name (generated/<robot>)")->required();
   controller->add_option("--points", o->controller.points, "random closed-loop points")->check(CLI::PositiveNumber);
   controller->add_option("--seed", o->controller.seed, "random seed");
+  controller->add_option("--along", o->along,
+                         "check at states along this scenario's simulated run (psfb/emk) instead of random points");
 
   auto* gains = verify->add_subcommand(
       "gains", "the sufficient gain condition (79) and the eigenvalues of the linearised closed loop at rest");
@@ -62,7 +65,12 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
     }
     VerifyReport report;
     if (*model) report = VerifyModel(FindRobot(o->robot), o->model);
-    if (*controller) report = VerifyController(FindRobot(o->robot), o->controller);
+    if (*controller) {
+      ControllerCheckOptions opt = o->controller;
+      if (!o->along.empty()) opt.at = PointsAlongScenario(o->along, opt.points);
+      report = VerifyController(FindRobot(o->robot), opt);
+      if (!o->along.empty()) report.subject += " along " + o->along;
+    }
     std::cout << FormatReport(report);
     return report.passed() ? 0 : 1;
   };

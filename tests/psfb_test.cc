@@ -147,3 +147,39 @@ TEST(PsfbGains, PacksBroadcastsAndNamesBadEntries) {
 
 }  // namespace
 }  // namespace rlfj
+
+#include <filesystem>
+#include <fstream>
+
+#include "verify/trajectory_points.h"
+
+namespace rlfj {
+namespace {
+
+TEST(VerifyControllerAlong, ChecksTheIdentitiesAtStatesOfASimulatedRun) {
+  const std::string path = (std::filesystem::temp_directory_path() / "rlfj_along_test.yaml").string();
+  std::ofstream(path) << R"(name: along
+robot: imi2
+controller:
+  name: psfb
+  gains: {k: [0.83, 3.5], Psi: [1.2, 0.19], k_L: [43, 30], k_m: [8.7, 5.3], alpha1: 1.8, alpha2: 0.61,
+          alpha3: 0.64, k_f1: 2.2, k_f2: 11, k_n2: 0.0016, k_n3: 3.8e-6, k_n4: 2.1e-5, k_n5: 1e-5, k_n6: 1.3e-5,
+          Gamma: 0.1, Gamma_L: 1, Gamma_f: 1e-4}
+trajectory: {type: smooth_start_envelope, amplitude: 0.5, omega: 1.0, c: 0.01}
+duration: 1.5
+mode: continuous
+)";
+  const std::vector<ClosedLoopPoint> pts = PointsAlongScenario(path, 30);
+  ASSERT_EQ(pts.size(), 30u);
+  // The first point is the start of the run: at rest on q_d(0) = 0 with the initial state.
+  EXPECT_NEAR(pts.front().q[0], 0.0, 1e-12);
+  EXPECT_NEAR(pts.front().jet[0], 0.0, 1e-12);
+  ControllerCheckOptions options;
+  options.at = pts;
+  const VerifyReport report = VerifyController(FindRobot("imi2"), options);
+  EXPECT_TRUE(report.passed()) << FormatReport(report);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace rlfj
