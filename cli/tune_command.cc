@@ -18,7 +18,8 @@ namespace rlfj::cli {
 std::function<int()> AddTuneCommand(CLI::App& app) {
   struct Options {
     std::string scenario, out, scheme = "euler";
-    double rate = 2500, max_factor = 10;
+    double rate = 2500, max_factor = 10, along = 0;
+    int evaluations = 4000;
     bool force = false;
   };
   auto o = std::make_shared<Options>();
@@ -30,6 +31,9 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
       ->check(CLI::IsMember({"euler", "exact", "backward"}));
   cmd->add_option("--max-factor", o->max_factor, "each gain stays within [g0/F, g0*F]")->check(CLI::Range(1.0, 1e6));
   cmd->add_flag("--force", o->force, "overwrite OUT");
+  cmd->add_option("--along", o->along,
+                  "instead: score each candidate by simulating the scenario itself over this horizon (s)");
+  cmd->add_option("--evaluations", o->evaluations, "at most this many candidates")->check(CLI::PositiveNumber);
   return [o, cmd]() -> int {
     if (!*cmd) return -1;
     namespace fs = std::filesystem;
@@ -41,6 +45,19 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
     opt.scheme = o->scheme == "exact"      ? Discretisation::kExact
                  : o->scheme == "backward" ? Discretisation::kBackwardEuler
                                            : Discretisation::kForwardEuler;
+    opt.max_evaluations = o->evaluations;
+    if (o->along > 0) {
+      const AlongResult a = TuneGainsAlong(o->scenario, sg.gains, o->along, opt);
+      std::string text = fmt::format(
+          "rlfj tune --along {}: {} candidates simulated over {} s of {}; score {:.6g} -> {:.6g} ({})\n"
+          "  (score: a run failing at t_f scores 1000 + (horizon end - t_f); a surviving one its max |e| in rad\n"
+          "   over the last quarter; sets unstable at rest in the sampled loop are rejected)\n",
+          o->along, a.evaluations, o->along, o->scenario, a.start_score, a.score,
+          a.survived ? "survived" : "no candidate survived the horizon");
+      for (const auto& c : a.changes) text += "  " + c + "\n";
+      std::cout << text;
+      return a.survived ? 0 : 1;
+    }
     const TuningResult t = TuneGains(*sg.robot, sg.gains, std::vector<double>(sg.robot->dof, 0.0), opt);
 
     YAML::Node root = YAML::LoadFile(o->scenario);

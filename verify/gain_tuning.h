@@ -44,6 +44,23 @@ struct TuningResult {
 TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const std::vector<double>& q_d0,
                        const TuningOptions& options = {});
 
+// The same search with an objective along the scenario's own run (its mode,
+// rate, quantisation and trajectory) over [t0, t0 + horizon]:
+//   objective   a run that fails at t_f scores 1000 + (t0 + horizon − t_f);
+//               a run that survives scores its maximum |e| (rad) over the last
+//               quarter of the horizon; sets whose sampled loop is unstable at
+//               rest (spectral radius >= 1 at the scenario's rate) are rejected;
+//   constraints and method as for TuneGains, at most `max_evaluations` runs.
+struct AlongResult {
+  PsfbGainMap gains;
+  double start_score = 0, score = 0;
+  bool survived = false;
+  int evaluations = 0;
+  std::vector<std::string> changes;
+};
+AlongResult TuneGainsAlong(const std::string& scenario_path, const PsfbGainMap& start, double horizon,
+                           const TuningOptions& options);
+
 }  // namespace rlfj
 
 #endif  // RLFJ_VERIFY_GAIN_TUNING_H_
