@@ -21,7 +21,8 @@ constexpr int kPoints = 256;
 
 double DerivativeFlops(const std::string& robot) {
   std::ifstream in(std::string(RLFJ_SOURCE_DIR) + "/generated/" + robot + "/meta.json");
-  for (const auto& f : nlohmann::json::parse(in)["psfb"]["functions"])
+  const nlohmann::json meta = nlohmann::json::parse(in);  // named: the loop below refers into it
+  for (const auto& f : meta["psfb"]["functions"])
     if (f["name"] == "derivative") return f["flops"].get<double>();
   return 0;
 }
