@@ -48,8 +48,11 @@ ${calls}  return v;
 }
 }  // namespace rlfj::registry
 ")
-# Large generated headers: -O2 compiles several times faster than -O3 at the same speed (DESIGN.md).
-set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O2")
+# Large generated headers: -O2 compiles several times faster than -O3 at the
+# same speed (DESIGN.md); -g0 because debug information for straight-line
+# code of thousands of temporaries costs minutes (variable tracking) and
+# shows nothing useful.
+set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O2;-g0")
 
 add_library(rlfj_robots robot_registry.cc ${RLFJ_ROBOT_SOURCES})
 target_include_directories(rlfj_robots PUBLIC ${RLFJ_SOURCE_ROOT} PRIVATE ${RLFJ_REGISTRY_DIR})
