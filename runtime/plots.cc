@@ -52,6 +52,22 @@ std::string WritePlots(const std::string& run_dir, const LogTable& log, int n, c
     }
     gp += "\nunset output\n";
   }
+  // Figs. 4-5 of the paper: the adaptive estimates, when the controller has
+  // them (psfb logs θ̂_L = (J, B, K_m) and θ̂_f = (B/J, K_m/J, 1/J) per joint).
+  const struct {
+    const char *file, *prefix, *ylabel;
+  } estimates[] = {{"actuator_estimates.png", "theta_L_hat[", "estimates of (J_i, B_i, K_mi)"},
+                   {"filter_estimates.png", "theta_f_hat[", "estimates of (B_i/J_i, K_mi/J_i, 1/J_i)"}};
+  for (const auto& f : estimates) {
+    std::string series;
+    for (size_t c = 0; c < log.columns.size(); ++c)
+      if (log.columns[c].rfind(f.prefix, 0) == 0)
+        series += fmt::format("{}{} skip 1 using 1:{} with lines lw 1.5 title {}", series.empty() ? "" : ", ", data,
+                              c + 1, Quote(log.columns[c]));
+    if (series.empty()) continue;
+    gp += fmt::format("set output {}\nset title {}\nset ylabel {}\nplot {}\nunset output\n",
+                      Quote((dir / f.file).string()), Quote(title), Quote(f.ylabel), series);
+  }
   const fs::path script = dir / "plots.gp";
   std::ofstream(script) << gp;
   const fs::path err = dir / "gnuplot.err";
