@@ -11,74 +11,87 @@
 
 namespace rlfj {
 
-TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const std::vector<double>& q_d0,
-                       const TuningOptions& o) {
+namespace {
+
+// Deterministic compass search on z = log(g / g0) over the positive entries of
+// the chosen gain blocks (the method shared by TuneGains and TuneGainsAlong).
+class CompassSearch {
+ public:
+  CompassSearch(const PsfbGainMap& start, const TuningOptions& o) : start_(start), o_(o) {
+    for (const auto& b : o.blocks) {
+      auto it = start.find(b);
+      if (it == start.end()) throw std::invalid_argument("tuning: gain '" + b + "' is not in the starting set");
+      for (size_t i = 0; i < it->second.size(); ++i)
+        if (it->second[i] > 0) coords_.push_back({b, i, it->second[i]});
+    }
+  }
+
+  PsfbGainMap Gains(const std::vector<double>& z) const {
+    PsfbGainMap g = start_;
+    for (size_t c = 0; c < coords_.size(); ++c) g[coords_[c].block][coords_[c].index] = coords_[c].g0 * std::exp(z[c]);
+    return g;
+  }
+
+  // Minimises `objective(gains)`; `done(best)` may stop early. Coordinates in
+  // a fixed order, both directions, the first improvement taken; steps of ×2
+  // halved down to ×1.01 after a sweep without improvement.
+  template <typename Objective, typename Done>
+  std::vector<double> Run(Objective objective, Done done, int* evaluations, double* start_value) const {
+    std::vector<double> z(coords_.size(), 0.0);
+    auto eval = [&](const std::vector<double>& at) {
+      ++*evaluations;
+      return objective(Gains(at));
+    };
+    double best = eval(z);
+    *start_value = best;
+    const double bound = std::log(o_.max_factor);
+    for (double step = std::log(2.0); step > std::log(1.01) && *evaluations < o_.max_evaluations;) {
+      bool improved = false;
+      for (size_t c = 0; c < coords_.size() && *evaluations < o_.max_evaluations; ++c)
+        for (double dir : {-1.0, 1.0}) {
+          std::vector<double> trial = z;
+          trial[c] = std::clamp(trial[c] + dir * step, -bound, bound);
+          if (trial[c] == z[c]) continue;
+          const double v = eval(trial);
+          if (v < best) {
+            best = v;
+            z = trial;
+            improved = true;
+            break;
+          }
+        }
+      if (done(best)) break;
+      if (!improved) step /= 2;
+    }
+    return z;
+  }
+
+  // Six significant digits, as written to a scenario; the search resolves ×1.01.
+  static PsfbGainMap Rounded(PsfbGainMap g) {
+    for (auto& [name, values] : g)
+      for (double& v : values) v = std::stod(fmt::format("{:.6g}", v));
+    return g;
+  }
+
+  std::vector<std::string> Changes(const std::vector<double>& z, const PsfbGainMap& gains) const {
+    std::vector<std::string> out;
+    for (size_t c = 0; c < coords_.size(); ++c)
+      if (z[c] != 0)
+        out.push_back(fmt::format("{}[{}]: {:.6g} -> {:.6g} (x{:.4g})", coords_[c].block, coords_[c].index,
+                                  coords_[c].g0, gains.at(coords_[c].block)[coords_[c].index], std::exp(z[c])));
+    return out;
+  }
+
+ private:
   struct Coordinate {
     std::string block;
     size_t index;
     double g0;
   };
-  std::vector<Coordinate> coords;
-  for (const auto& b : o.blocks) {
-    auto it = start.find(b);
-    if (it == start.end()) throw std::invalid_argument("tuning: gain '" + b + "' is not in the starting set");
-    for (size_t i = 0; i < it->second.size(); ++i)
-      if (it->second[i] > 0) coords.push_back({b, i, it->second[i]});
-  }
-  auto gains_at = [&](const std::vector<double>& z) {
-    PsfbGainMap g = start;
-    for (size_t c = 0; c < coords.size(); ++c) g[coords[c].block][coords[c].index] = coords[c].g0 * std::exp(z[c]);
-    return g;
-  };
-  TuningResult r;
-  auto radius = [&](const std::vector<double>& z) -> double {
-    ++r.evaluations;
-    const std::vector<double> packed = PackPsfbGains(robot, gains_at(z));
-    try {
-      return LineariseSampledData(robot, RestPoint(robot, packed, q_d0), o.sample_rate, o.scheme).spectral_radius;
-    } catch (const std::runtime_error&) {
-      return INFINITY;  // the filter left its domain: not a candidate
-    }
-  };
-  std::vector<double> z(coords.size(), 0.0);
-  double best = radius(z);
-  r.start_radius = best;
-  const double bound = std::log(o.max_factor);
-  for (double step = std::log(2.0); step > std::log(1.01) && r.evaluations < o.max_evaluations;) {
-    bool improved = false;
-    for (size_t c = 0; c < coords.size() && r.evaluations < o.max_evaluations; ++c)
-      for (double dir : {-1.0, 1.0}) {
-        std::vector<double> trial = z;
-        trial[c] = std::clamp(trial[c] + dir * step, -bound, bound);
-        if (trial[c] == z[c]) continue;
-        const double v = radius(trial);
-        if (v < best) {
-          best = v;
-          z = trial;
-          improved = true;
-          break;
-        }
-      }
-    if (o.target_radius > 0 && best < o.target_radius) break;
-    if (!improved) step /= 2;
-  }
-  // Six significant digits, as written to a scenario; the search resolves ×1.01.
-  r.gains = gains_at(z);
-  for (auto& [name, values] : r.gains)
-    for (double& v : values) v = std::stod(fmt::format("{:.6g}", v));
-  const std::vector<double> packed = PackPsfbGains(robot, r.gains);
-  const ClosedLoopPoint rest = RestPoint(robot, packed, q_d0);
-  r.continuous = LineariseClosedLoop(robot, rest);
-  r.sampled = LineariseSampledData(robot, rest, o.sample_rate, o.scheme);
-  r.radius = r.sampled.spectral_radius;
-  for (size_t c = 0; c < coords.size(); ++c)
-    if (z[c] != 0)
-      r.changes.push_back(fmt::format("{}[{}]: {:.6g} -> {:.6g} (x{:.4g})", coords[c].block, coords[c].index,
-                                      coords[c].g0, r.gains[coords[c].block][coords[c].index], std::exp(z[c])));
-  return r;
-}
-
-namespace {
+  PsfbGainMap start_;
+  TuningOptions o_;
+  std::vector<Coordinate> coords_;
+};
 
 // Tracks max |e_i| over rows with t >= from.
 class ErrorObserver : public SimulationObserver {
@@ -101,6 +114,30 @@ class ErrorObserver : public SimulationObserver {
 
 }  // namespace
 
+TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const std::vector<double>& q_d0,
+                       const TuningOptions& o) {
+  const CompassSearch search(start, o);
+  TuningResult r;
+  auto radius = [&](const PsfbGainMap& g) -> double {
+    try {
+      return LineariseSampledData(robot, RestPoint(robot, PackPsfbGains(robot, g), q_d0), o.sample_rate, o.scheme)
+          .spectral_radius;
+    } catch (const std::runtime_error&) {
+      return INFINITY;  // the filter left its domain: not a candidate
+    }
+  };
+  const std::vector<double> z = search.Run(
+      radius, [&](double best) { return o.target_radius > 0 && best < o.target_radius; }, &r.evaluations,
+      &r.start_radius);
+  r.gains = CompassSearch::Rounded(search.Gains(z));
+  const ClosedLoopPoint rest = RestPoint(robot, PackPsfbGains(robot, r.gains), q_d0);
+  r.continuous = LineariseClosedLoop(robot, rest);
+  r.sampled = LineariseSampledData(robot, rest, o.sample_rate, o.scheme);
+  r.radius = r.sampled.spectral_radius;
+  r.changes = search.Changes(z, r.gains);
+  return r;
+}
+
 AlongResult TuneGainsAlong(const std::string& path, const PsfbGainMap& start, double horizon,
                            const TuningOptions& o) {
   const Scenario s = LoadScenario(path);
@@ -108,25 +145,8 @@ AlongResult TuneGainsAlong(const std::string& path, const PsfbGainMap& start, do
   SimulationOptions sim = s.options;
   sim.t_final = sim.t0 + horizon;
   const double rate = sim.mode == SimulationMode::kSampledData ? sim.sample_rate : o.sample_rate;
-  struct Coordinate {
-    std::string block;
-    size_t index;
-    double g0;
-  };
-  std::vector<Coordinate> coords;
-  for (const auto& b : o.blocks)
-    for (size_t i = 0; i < start.at(b).size(); ++i)
-      if (start.at(b)[i] > 0) coords.push_back({b, i, start.at(b)[i]});
-  auto gains_at = [&](const std::vector<double>& z) {
-    PsfbGainMap g = start;
-    for (size_t c = 0; c < coords.size(); ++c)
-      g[coords[c].block][coords[c].index] = std::stod(fmt::format("{:.6g}", coords[c].g0 * std::exp(z[c])));
-    return g;
-  };
-  AlongResult r;
-  auto score = [&](const std::vector<double>& z) -> double {
-    ++r.evaluations;
-    const std::vector<double> packed = PackPsfbGains(robot, gains_at(z));
+  auto score = [&](const PsfbGainMap& g) -> double {
+    const std::vector<double> packed = PackPsfbGains(robot, g);
     const ClosedLoopPoint rest = RestPoint(robot, packed, std::vector<double>(robot.dof, 0.0));
     if (!LineariseSampledData(robot, rest, rate, o.scheme).stable()) return INFINITY;
     const PsfbController controller(robot, s.controller_name == "emk" ? EmkGains(robot, packed) : packed);
@@ -134,34 +154,13 @@ AlongResult TuneGainsAlong(const std::string& path, const PsfbGainMap& start, do
     const SimulationResult res = Simulate(Plant(robot, s.plant), controller, *s.trajectory, s.initial, sim, &obs);
     return res.ok ? obs.max_e() : 1000 + (sim.t_final - res.t_reached);
   };
-  std::vector<double> z(coords.size(), 0.0);
-  double best = score(z);
-  r.start_score = best;
-  const double bound = std::log(o.max_factor);
-  for (double step = std::log(2.0); step > std::log(1.01) && r.evaluations < o.max_evaluations;) {
-    bool improved = false;
-    for (size_t c = 0; c < coords.size() && r.evaluations < o.max_evaluations && !improved; ++c)
-      for (double dir : {-1.0, 1.0}) {
-        std::vector<double> trial = z;
-        trial[c] = std::clamp(trial[c] + dir * step, -bound, bound);
-        if (trial[c] == z[c]) continue;
-        const double v = score(trial);
-        if (v < best) {
-          best = v;
-          z = trial;
-          improved = true;
-          break;
-        }
-      }
-    if (!improved) step /= 2;
-  }
-  r.gains = gains_at(z);
-  r.score = best;
-  r.survived = best < 1000;
-  for (size_t c = 0; c < coords.size(); ++c)
-    if (z[c] != 0)
-      r.changes.push_back(fmt::format("{}[{}]: {:.6g} -> {:.6g} (x{:.4g})", coords[c].block, coords[c].index,
-                                      coords[c].g0, r.gains[coords[c].block][coords[c].index], std::exp(z[c])));
+  const CompassSearch search(start, o);
+  AlongResult r;
+  const std::vector<double> z = search.Run(score, [](double) { return false; }, &r.evaluations, &r.start_score);
+  r.gains = CompassSearch::Rounded(search.Gains(z));
+  r.score = score(r.gains);
+  r.survived = r.score < 1000;
+  r.changes = search.Changes(z, r.gains);
   return r;
 }
 
