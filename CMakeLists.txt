@@ -23,7 +23,10 @@ if(RLFJ_WERROR)
   add_compile_options(-Werror)
 endif()
 if(RLFJ_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # The sanitizers' instrumentation makes GCC 12 report -Wmaybe-uninitialized
+  # inside libstdc++ (std::regex, std::function) that -O2 alone does not.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
