@@ -36,3 +36,14 @@ target_include_directories(sim_bench PRIVATE ${RLFJ_SOURCE_ROOT})
 target_compile_options(sim_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
 target_compile_definitions(sim_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
 target_link_libraries(sim_bench PRIVATE benchmark::benchmark rlfj_sim)
+
+# Identification time on a 60 s log at 2.5 kHz (identify/): reading,
+# filtering, IDIM-LS, output error.
+# Without -march=native: Eigen matrices cross the library boundary here, and
+# Eigen's allocation alignment (hence its free()) depends on the vector ISA
+# each translation unit was compiled for; the time is spent in rlfj_identify.
+add_executable(identify_bench identify_bench.cc)
+target_include_directories(identify_bench PRIVATE ${RLFJ_SOURCE_ROOT})
+target_compile_options(identify_bench PRIVATE -O3)
+target_compile_definitions(identify_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
+target_link_libraries(identify_bench PRIVATE benchmark::benchmark rlfj_identify)

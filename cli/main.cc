@@ -3,6 +3,7 @@
 
 #include "cli/codegen_command.h"
 #include "cli/eval_command.h"
+#include "cli/identify_command.h"
 #include "cli/run_guarded.h"
 #include "cli/simulate_command.h"
 #include "cli/tune_command.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
       rlfj::cli::AddEvalCommand(app),
       rlfj::cli::AddTuneCommand(app),
       rlfj::cli::AddSimulateCommand(app),
+      rlfj::cli::AddIdentifyCommand(app),
   };
   CLI11_PARSE(app, argc, argv);
   return rlfj::cli::RunGuarded([&]() -> int {

@@ -1,0 +1,220 @@
+#include "identify/report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "runtime/run_folder.h"
+
+namespace rlfj::identify {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// (value − reference)/|reference|; NaN when the reference is 0 or unknown.
+double RelativeError(double value, double reference) {
+  return reference != 0 && std::isfinite(reference) ? (value - reference) / std::abs(reference)
+                                                    : std::numeric_limits<double>::quiet_NaN();
+}
+
+Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+std::string Num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "—"; }
+std::string Sigma(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "—"; }
+std::string Percent(double v) { return std::isfinite(v) ? fmt::format("{:+.3g} %", 100 * v) : "—"; }
+
+// The adaptive estimate of parameter j (J, B or K_m of some joint) from θ̂_L
+// (from_f false) or θ̂_f; NaN for θ_b entries and absent blocks.
+double Adaptive(const ReportInput& in, int j, bool from_f) {
+  const ParameterLayout& l = in.result->layout;
+  const AdaptiveEstimates& a = in.adaptive;
+  if (j < l.num_base || !(from_f ? a.has_theta_f : a.has_theta_L)) return std::numeric_limits<double>::quiet_NaN();
+  const int block = (j - l.num_base) / l.dof, i = (j - l.num_base) % l.dof;
+  const Eigen::VectorXd& v = block == 0   ? (from_f ? a.J_f : a.J_L)
+                             : block == 1 ? (from_f ? a.B_f : a.B_L)
+                                          : (from_f ? a.K_m_f : a.K_m_L);
+  return v[i];
+}
+
+double Reference(const ReportInput& in, int j) {
+  return in.reference ? in.reference->x[j] : std::numeric_limits<double>::quiet_NaN();
+}
+
+Json IdentificationJson(const Identification& id) {
+  Json residuals = Json::object();
+  for (size_t e = 0; e < id.residual_rms.size(); ++e) residuals[id.residual_names[e]] = id.residual_rms[e];
+  return {{"method", id.method},
+          {"samples", id.samples},
+          {"equations", id.equations},
+          {"condition_number", Number(id.condition_number)},
+          {"solver", id.solver_report},
+          {"iterations", id.iterations},
+          {"seconds", id.seconds},
+          {"residual_rms", residuals},
+          {"mass_matrix",
+           {{"samples_checked", id.mass_matrix.samples},
+            {"not_positive_definite", id.mass_matrix.not_positive_definite},
+            {"min_eigenvalue", Number(id.mass_matrix.min_eigenvalue)}}}};
+}
+
+}  // namespace
+
+Json ReportJson(const ReportInput& in) {
+  const ExperimentLog& log = *in.log;
+  const ProcessedSignals& s = *in.signals;
+  const Identification& id = *in.result;
+  Json j;
+  j["robot"] = in.robot->name;
+  j["command"] = in.command;
+  j["log"] = {
+      {"file", log.file},
+      {"rows", log.samples()},
+      {"dropped_trailing_rows", log.dropped_trailing_rows},
+      {"t_first", log.t.front()},
+      {"t_last", log.t.back()},
+      {"sample_rate_hz", s.sample_rate_hz},
+      {"zoh_period", log.zoh_period},
+      {"columns", {{"t", log.time_column}, {"q", log.q_columns}, {"q_m", log.q_m_columns}, {"u", log.u_columns}}}};
+  j["signal_processing"] = {
+      {"filter", fmt::format("Butterworth order {}, zero phase (forward-backward)", s.filter_order)},
+      {"excitation_bandwidth_hz", Number(s.bandwidth_hz)},
+      {"cutoff_hz", s.cutoff_hz},
+      {"decimation", s.decimation},
+      {"window_rows", s.window_samples},
+      {"edge_rows", s.edge_samples},
+      {"saturated_rows", s.saturated_samples},
+      {"rejected_rows", s.rejected_samples},
+      {"samples", s.samples()}};
+  j["identification"] = IdentificationJson(id);
+  if (in.idim) j["idim_ls"] = IdentificationJson(*in.idim);
+  j["reference"] = in.reference ? Json(in.reference->source) : Json(nullptr);
+  j["adaptive"] = {{"theta_L_hat", in.adaptive.has_theta_L},
+                   {"theta_f_hat", in.adaptive.has_theta_f},
+                   {"t", in.adaptive.t},
+                   {"note", "Phi_v_hat is not a controller state; theta_b is not reconstructed from the log"}};
+  Json params = Json::array();
+  const ParameterLayout& l = id.layout;
+  for (int k = 0; k < l.size(); ++k) {
+    const double ref = Reference(in, k);
+    Json p = {{"name", l.names[static_cast<size_t>(k)]},
+              {"identified", id.value[k]},
+              {"std_dev", Number(id.std_dev[k])},
+              {"at_bound", static_cast<bool>(id.at_bound[static_cast<size_t>(k)])},
+              {"reference", Number(ref)},
+              {"relative_error", Number(RelativeError(id.value[k], ref))}};
+    if (!l.expressions[static_cast<size_t>(k)].empty()) p["expression"] = l.expressions[static_cast<size_t>(k)];
+    if (in.idim) p["idim_ls"] = in.idim->value[k];
+    for (const bool from_f : {false, true}) {
+      const double a = Adaptive(in, k, from_f);
+      if (!std::isnan(a) || (k >= l.num_base && (from_f ? in.adaptive.has_theta_f : in.adaptive.has_theta_L))) {
+        const std::string key = from_f ? "adaptive_theta_f" : "adaptive_theta_L";
+        p[key] = Number(a);
+        p[key + "_relative_error"] = Number(RelativeError(a, ref));
+      }
+    }
+    params.push_back(p);
+  }
+  j["parameters"] = params;
+  return j;
+}
+
+std::string ReportMarkdown(const ReportInput& in) {
+  const ExperimentLog& log = *in.log;
+  const ProcessedSignals& s = *in.signals;
+  const Identification& id = *in.result;
+  const ParameterLayout& l = id.layout;
+  std::string md = fmt::format("# Identification of {} ({})\n\n", in.robot->name, id.method);
+  if (!in.command.empty()) md += fmt::format("`{}`\n\n", in.command);
+  md += "## Data\n\n";
+  md += fmt::format("- log: `{}`, {} rows, t = {:.6g} .. {:.6g} s, {:.6g} Hz", log.file, log.samples(), log.t.front(),
+                    log.t.back(), s.sample_rate_hz);
+  if (log.dropped_trailing_rows) md += fmt::format(" ({} trailing row(s) dropped)", log.dropped_trailing_rows);
+  md += "\n";
+  auto join = [](const std::vector<std::string>& v) {
+    std::string r;
+    for (const auto& x : v) r += (r.empty() ? "" : ", ") + x;
+    return r;
+  };
+  md += fmt::format("- columns: t = `{}`, q = `{}`, q_m = `{}`, u = `{}`\n", log.time_column, join(log.q_columns),
+                    join(log.q_m_columns), join(log.u_columns));
+  if (log.zoh_period > 0)
+    md +=
+        fmt::format("- torque held for {:.6g} s per sample (zero-order hold): shifted by half of it\n", log.zoh_period);
+  md += fmt::format("- filter: Butterworth order {} forward-backward (zero phase), cut-off {:.4g} Hz", s.filter_order,
+                    s.cutoff_hz);
+  if (s.bandwidth_hz > 0) md += fmt::format(" (excitation bandwidth {:.4g} Hz)", s.bandwidth_hz);
+  md += fmt::format("; central differences; decimation {}; {} edge rows discarded at each end", s.decimation,
+                    s.edge_samples);
+  if (s.rejected_samples)
+    md += fmt::format("; {} rows near torque saturation rejected ({} saturated)", s.rejected_samples,
+                      s.saturated_samples);
+  md += fmt::format("\n- samples used: {} ({} equations)\n\n", id.samples, id.equations);
+
+  md += "## Method\n\n";
+  md += fmt::format("- {}: {}\n", id.method, id.solver_report);
+  md += fmt::format("- condition number of the column-scaled regressor/Jacobian: {:.4g}\n", id.condition_number);
+  md += fmt::format("- M(q) positive definite at {} of {} checked samples (smallest eigenvalue {:.4g} kg m^2)\n",
+                    id.mass_matrix.samples - id.mass_matrix.not_positive_definite, id.mass_matrix.samples,
+                    id.mass_matrix.min_eigenvalue);
+  md += "- residual RMS:";
+  for (size_t e = 0; e < id.residual_rms.size(); ++e)
+    md += fmt::format(" {} {:.3g}{}", id.residual_names[e], id.residual_rms[e],
+                      e + 1 < id.residual_rms.size() ? "," : "");
+  md += id.method == "output-error" ? " rad\n" : " N m\n";
+  md += fmt::format("- time: {:.3g} s\n\n", id.seconds);
+
+  md += "## Parameters\n\n";
+  md += in.reference ? fmt::format("Reference: {}.\n\n", in.reference->source) : "No reference values.\n\n";
+  const bool adaptive = in.adaptive.has_theta_L || in.adaptive.has_theta_f;
+  md += "| parameter | in θ | identified | σ | reference | error |";
+  if (in.idim) md += " IDIM-LS |";
+  if (in.adaptive.has_theta_L) md += " adaptive θ̂_L | error |";
+  if (in.adaptive.has_theta_f) md += " adaptive θ̂_f | error |";
+  md += "\n|---|---|---|---|---|---|";
+  if (in.idim) md += "---|";
+  if (in.adaptive.has_theta_L) md += "---|---|";
+  if (in.adaptive.has_theta_f) md += "---|---|";
+  md += "\n";
+  for (int k = 0; k < l.size(); ++k) {
+    const double ref = Reference(in, k);
+    md += fmt::format("| {} | {} | {}{} | {} | {} | {} |", l.names[static_cast<size_t>(k)],
+                      l.expressions[static_cast<size_t>(k)], Num(id.value[k]),
+                      id.at_bound[static_cast<size_t>(k)] ? " (at bound)" : "", Sigma(id.std_dev[k]), Num(ref),
+                      Percent(RelativeError(id.value[k], ref)));
+    if (in.idim) md += fmt::format(" {} |", Num(in.idim->value[k]));
+    for (const bool from_f : {false, true}) {
+      if (!(from_f ? in.adaptive.has_theta_f : in.adaptive.has_theta_L)) continue;
+      const double a = Adaptive(in, k, from_f);
+      md += k < l.num_base ? " | |" : fmt::format(" {} | {} |", Num(a), Percent(RelativeError(a, ref)));
+    }
+    md += "\n";
+  }
+  if (adaptive)
+    md += fmt::format(
+        "\nAdaptive estimates: the PSFB controller's states at t = {:.6g} s, mapped back (θ̂_L = (J, B, K_m) "
+        "directly; θ̂_f = (B/J, K_m/J, 1/J): J = 1/θ̂_f3, B = θ̂_f1/θ̂_f3, K_m = θ̂_f2/θ̂_f3). Φ̂_v is not a "
+        "state, so θ_b is not reconstructed. The update laws only drive the tracking error to zero; the "
+        "estimates converge to the truth only under persistent excitation of their regressors.\n",
+        in.adaptive.t);
+  return md;
+}
+
+void WriteReport(const std::string& dir, const ReportInput& in, bool force) {
+  const fs::path path(dir);
+  if (fs::exists(path)) {
+    if (!fs::is_directory(path)) throw std::runtime_error(dir + " exists and is not a folder");
+    if (!fs::is_empty(path) && !force)
+      throw std::runtime_error(dir + " is not empty (--force replaces report.md and report.json there)");
+  }
+  fs::create_directories(path);
+  // Render both before writing either, so that a failure leaves no half report.
+  const std::string json = ReportJson(in).dump(2) + "\n";
+  const std::string md = ReportMarkdown(in);
+  WriteFileAtomically((path / "report.json").string(), json);
+  WriteFileAtomically((path / "report.md").string(), md);
+}
+
+}  // namespace rlfj::identify
