@@ -257,7 +257,6 @@ CodegenResult RenderRobot(const PlantDescription& d, const std::string& source_l
   meta["dof"] = m.n;
   meta["joints"] = d.joint_names;
   result.files["model.hpp"] = RenderModel(d, m, source_label, hash, out, meta);
-  const auto t2 = std::chrono::steady_clock::now();
   double ctrl_derive = 0;
   for (const auto& name : d.controllers)
     if (name == "psfb") {
@@ -270,7 +269,6 @@ CodegenResult RenderRobot(const PlantDescription& d, const std::string& source_l
   result.files["meta.json"] = meta.dump(2) + "\n";
   result.derive_seconds = std::chrono::duration<double>(t1 - t0).count() + ctrl_derive;
   result.emit_seconds = std::chrono::duration<double>(t3 - t1).count() - ctrl_derive;
-  (void)t2;
   return result;
 }
 

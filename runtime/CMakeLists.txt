@@ -53,6 +53,12 @@ ${calls}  return v;
 # code of thousands of temporaries costs minutes (variable tracking) and
 # shows nothing useful.
 set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O2;-g0")
+if(RLFJ_SANITIZE)
+  # Instrumenting puma560's 8000 lines of straight-line arithmetic takes GCC
+  # over half an hour; the generated code only reads and writes the caller's
+  # arrays at fixed indices, whose sizes the tests check.
+  set_property(SOURCE ${RLFJ_ROBOT_SOURCES} APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=address,undefined")
+endif()
 
 add_library(rlfj_robots robot_registry.cc ${RLFJ_ROBOT_SOURCES})
 target_include_directories(rlfj_robots PUBLIC ${RLFJ_SOURCE_ROOT} PRIVATE ${RLFJ_REGISTRY_DIR})
