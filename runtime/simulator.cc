@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <complex>
 #include <fmt/core.h>
 #include <numbers>
@@ -173,6 +174,15 @@ void ErrHandler(int code, const char* module, const char* function, char* msg, v
   sink->message = fmt::format("{} {}: {}", module, function, msg);
 }
 
+// CVODE's name for a return flag; CVodeGetReturnFlagName returns a string
+// the caller must free.
+std::string FlagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string s = name ? name : "unknown flag";
+  free(name);
+  return s;
+}
+
 // One CVODE integrator (BDF, Newton, dense direct solver, complex-step
 // Jacobian) over a ClosedLoop, released on destruction.
 class Integrator {
@@ -255,7 +265,7 @@ class Integrator {
     if (ctx_) SUNContext_Free(&ctx_);
   }
   static void Check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(fmt::format("{} failed: {}", what, CVodeGetReturnFlagName(flag)));
+    if (flag < 0) throw std::runtime_error(fmt::format("{} failed: {}", what, FlagName(flag)));
   }
 
   int N_;
@@ -269,7 +279,7 @@ class Integrator {
 };
 
 std::string CvodeFailure(int flag, double t, const Integrator& integ, const ClosedLoop& loop) {
-  std::string s = fmt::format("CVODE failed at t = {:.9g} s: {}", t, CVodeGetReturnFlagName(flag));
+  std::string s = fmt::format("CVODE failed at t = {:.9g} s: {}", t, FlagName(flag));
   if (!integ.cvode_message().empty()) s += " (" + integ.cvode_message() + ")";
   if (!loop.error().empty()) s += "; last vector-field error: " + loop.error();
   return s;
