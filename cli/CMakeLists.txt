@@ -18,4 +18,8 @@ add_library(rlfj_cli_simulate simulate_command.cc)
 target_include_directories(rlfj_cli_simulate PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_cli_simulate PUBLIC rlfj_sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_link_libraries(rlfj PRIVATE rlfj_cli_simulate)
-target_link_libraries(rlfj PRIVATE rlfj_cli_identify)  # `rlfj identify`, built in identify/CMakeLists.txt
+# `rlfj identify` (identify/).
+add_library(rlfj_cli_identify identify_command.cc)
+target_include_directories(rlfj_cli_identify PUBLIC ${RLFJ_SOURCE_ROOT})
+target_link_libraries(rlfj_cli_identify PUBLIC rlfj_identify PRIVATE fmt::fmt)
+target_link_libraries(rlfj PRIVATE rlfj_cli_identify)

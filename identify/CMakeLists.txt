@@ -16,8 +16,3 @@ target_link_libraries(rlfj_identify
   PUBLIC rlfj_runtime rlfj_sim Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE Ceres::ceres fmt::fmt)
 
-# `rlfj identify` (cli/identify_command.cc), built here so that cli/ needs
-# only one link line for it.
-add_library(rlfj_cli_identify ${RLFJ_SOURCE_ROOT}/cli/identify_command.cc)
-target_include_directories(rlfj_cli_identify PUBLIC ${RLFJ_SOURCE_ROOT})
-target_link_libraries(rlfj_cli_identify PUBLIC rlfj_identify PRIVATE fmt::fmt)
