@@ -1,11 +1,11 @@
 #ifndef RLFJ_VERIFY_CLOSED_LOOP_H_
 #define RLFJ_VERIFY_CLOSED_LOOP_H_
 
-#include <Eigen/Dense>
 #include <complex>
 #include <type_traits>
 #include <vector>
 
+#include "runtime/plant.h"
 #include "runtime/robot_model.h"
 
 namespace rlfj {
@@ -24,7 +24,7 @@ struct ClosedLoopEval {
 template <typename S>
 class ClosedLoop {
  public:
-  explicit ClosedLoop(const RobotModel& r) : r_(r), n_(r.dof) {}
+  explicit ClosedLoop(const RobotModel& r) : r_(r), n_(r.dof), plant_(r, TrueParameters(r)) {}
 
   ClosedLoopEval<S> operator()(const std::vector<S>& q, const std::vector<S>& qdot, const std::vector<S>& qm,
                      const std::vector<S>& qmdot, const std::vector<S>& x, const std::vector<S>& jet,
@@ -37,25 +37,13 @@ class ClosedLoop {
     ev.status = psfb.intermediates(jet.data(), q.data(), qm.data(), x.data(), gains.data(), ev.inter.data());
     if (ev.status) return ev;
     ev.status = psfb.derivative(jet.data(), q.data(), qm.data(), x.data(), gains.data(), ev.u.data(), ev.x_dot.data());
-    // Plant, eq. (1).
-    std::vector<S> theta(r_.theta_true.begin(), r_.theta_true.end()), M(n_ * n_), h(n_), f(n_);
-    const auto& mf = Model();
-    mf.mass_matrix(q.data(), theta.data(), M.data());
-    mf.coriolis_gravity(q.data(), qdot.data(), theta.data(), h.data());
-    mf.friction(qdot.data(), theta.data(), f.data());
-    using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
-    using Vec = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-    Mat Mm(n_, n_);
-    Vec rhs(n_);
-    ev.q_m_ddot.resize(n_);
-    for (int i = 0; i < n_; ++i) {
-      for (int j = 0; j < n_; ++j) Mm(i, j) = M[i * n_ + j];
-      const S spring = r_.K_m[i] * (qm[i] - q[i]);
-      rhs[i] = spring - h[i] - f[i];
-      ev.q_m_ddot[i] = (ev.u[i] - r_.B[i] * qmdot[i] - spring) / r_.J[i];
-    }
-    const Vec qdd = Mm.partialPivLu().solve(rhs);
-    ev.q_ddot.assign(qdd.data(), qdd.data() + n_);
+    // Plant, eq. (1), with the description's true parameters.
+    std::vector<S> X;
+    for (const auto* v : {&q, &qdot, &qm, &qmdot}) X.insert(X.end(), v->begin(), v->end());
+    std::vector<S> Xdot(4 * n_);
+    plant_.Derivative(X.data(), ev.u.data(), Xdot.data());
+    ev.q_ddot.assign(Xdot.begin() + n_, Xdot.begin() + 2 * n_);
+    ev.q_m_ddot.assign(Xdot.begin() + 3 * n_, Xdot.end());
     return ev;
   }
 
@@ -63,11 +51,9 @@ class ClosedLoop {
   const PsfbFunctions<S>& Fns() const {
     if constexpr (std::is_same_v<S, double>) return r_.psfb.f; else return r_.psfb.c;
   }
-  const ModelFunctions<S>& Model() const {
-    if constexpr (std::is_same_v<S, double>) return r_.f; else return r_.c;
-  }
   const RobotModel& r_;
   int n_;
+  Plant plant_;
 };
 
 }  // namespace rlfj

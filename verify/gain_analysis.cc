@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 #include <stdexcept>
 
+#include "runtime/plant.h"
 #include "verify/closed_loop.h"
 
 namespace rlfj {
@@ -180,32 +181,14 @@ SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopP
     std::vector<Cplx> q(at.q.begin(), at.q.end()), qm(at.q_m.begin(), at.q_m.end()), x(at.x.begin(), at.x.end());
     controller(q, qm, x, u0, xd0);
   }
-  auto plant = [&](const std::vector<Cplx>& X, const std::vector<Cplx>& u) {
-    std::vector<Cplx> theta(r.theta_true.begin(), r.theta_true.end()), M(n * n), hh(n), f(n);
-    const Cplx* q = X.data();
-    const Cplx *qd = q + n, *qm = q + 2 * n, *qmd = q + 3 * n;
-    r.c.mass_matrix(q, theta.data(), M.data());
-    r.c.coriolis_gravity(q, qd, theta.data(), hh.data());
-    r.c.friction(qd, theta.data(), f.data());
-    Eigen::MatrixXcd Mm(n, n);
-    Eigen::VectorXcd rhs(n);
-    std::vector<Cplx> out(X.begin() + n, X.begin() + 2 * n);
-    for (int i = 0; i < n; ++i) {
-      for (int k = 0; k < n; ++k) Mm(i, k) = M[i * n + k];
-      rhs[i] = r.K_m[i] * (qm[i] - q[i]) - hh[i] - f[i];
-    }
-    const Eigen::VectorXcd qdd = Mm.partialPivLu().solve(rhs);
-    out.insert(out.end(), qdd.data(), qdd.data() + n);
-    out.insert(out.end(), qmd, qmd + n);
-    for (int i = 0; i < n; ++i) out.push_back((u[i] - r.B[i] * qmd[i] - r.K_m[i] * (qm[i] - q[i])) / r.J[i]);
-    return out;
-  };
+  const Plant plant(r, TrueParameters(r));
   Eigen::MatrixXd Ap(np, np), Bp(np, n);
   for (int j = 0; j < np + n; ++j) {
     std::vector<Cplx> X(Xp.begin(), Xp.end()), u = u0;
     if (j < np) X[j] += Cplx(0, h);
     else u[j - np] += Cplx(0, h);
-    const std::vector<Cplx> f = plant(X, u);
+    std::vector<Cplx> f(np);
+    plant.Derivative(X.data(), u.data(), f.data());
     for (int i = 0; i < np; ++i) (j < np ? Ap(i, j) : Bp(i, j - np)) = f[i].imag() / h;
   }
   // Zero-order hold: [Φ Γ] = top rows of exp([[A, B], [0, 0]] T).
