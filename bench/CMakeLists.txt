@@ -27,7 +27,7 @@ add_executable(controller_bench controller_bench.cc)
 target_include_directories(controller_bench PRIVATE ${RLFJ_SOURCE_ROOT})
 target_compile_options(controller_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
 target_compile_definitions(controller_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
-target_link_libraries(controller_bench PRIVATE benchmark::benchmark rlfj_verify rlfj_runtime nlohmann_json::nlohmann_json)
+target_link_libraries(controller_bench PRIVATE benchmark::benchmark rlfj_verify rlfj_sim rlfj_runtime nlohmann_json::nlohmann_json)
 
 # Closed-loop simulation speed (runtime/simulator.h): the 60 s imi2 rigid_pd
 # scenario, continuous and sampled at 2.5 kHz.

@@ -2,15 +2,15 @@
 // derivatives, generated/<robot>/psfb.hpp), through the registry as the
 // simulator calls it, at random closed-loop points. The baseline measured in
 // the same process is one evaluation of the plant's right-hand side of eq. (1)
-// for the same robot (M, V_m q̇ + G, F_d q̇ and a dense solve for q̈): the ratio
+// for the same robot (runtime's Plant, as the simulator calls it): the ratio
 // says what the controller costs inside a simulation. Each benchmark carries
 // the flop count of `derivative` from meta.json as the counter "flops".
 #include <benchmark/benchmark.h>
 
-#include <Eigen/Dense>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "runtime/plant.h"
 #include "runtime/robot_model.h"
 #include "verify/controller_checks.h"
 
@@ -45,23 +45,17 @@ void BM_PsfbDerivative(benchmark::State& state, const char* name) {
 
 void BM_PlantRhs(benchmark::State& state, const char* name) {
   const RobotModel& r = FindRobot(name);
-  const int n = r.dof;
+  const Plant plant(r, TrueParameters(r));
   const std::vector<ClosedLoopPoint> pts = RandomClosedLoopPoints(r, kPoints, 1);
-  std::vector<double> M(n * n), h(n), f(n);
-  Eigen::MatrixXd Mm(n, n);
-  Eigen::VectorXd rhs(n), qdd(n);
+  std::vector<std::vector<double>> X(kPoints);
+  for (int k = 0; k < kPoints; ++k)
+    for (const auto* v : {&pts[k].q, &pts[k].q_dot, &pts[k].q_m, &pts[k].q_m_dot}) X[k].insert(X[k].end(), v->begin(), v->end());
+  const std::vector<double> u(r.dof, 0.0);
+  std::vector<double> X_dot(4 * r.dof);
   size_t k = 0;
   for (auto _ : state) {
-    const ClosedLoopPoint& p = pts[k++ % kPoints];
-    r.f.mass_matrix(p.q.data(), r.theta_true.data(), M.data());
-    r.f.coriolis_gravity(p.q.data(), p.q_dot.data(), r.theta_true.data(), h.data());
-    r.f.friction(p.q_dot.data(), r.theta_true.data(), f.data());
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) Mm(i, j) = M[i * n + j];
-      rhs[i] = r.K_m[i] * (p.q_m[i] - p.q[i]) - h[i] - f[i];
-    }
-    qdd = Mm.llt().solve(rhs);
-    benchmark::DoNotOptimize(qdd.data());
+    plant.Derivative(X[k++ % kPoints].data(), u.data(), X_dot.data());
+    benchmark::DoNotOptimize(X_dot.data());
   }
 }
 
