@@ -43,17 +43,27 @@ OJson Block(const std::vector<double>& v, const BlockInfo& b) {
 }  // namespace
 
 OJson EvaluateAt(const RobotModel& robot, const Json& point, const std::vector<std::string>& names,
-                 const std::string& file) {
-  if (!robot.psfb.available)
-    throw InputError(file, 0, "", "robot '" + robot.name + "' has no generated PSFB controller");
+                 const std::string& file, const std::string& kind) {
+  const GeneratedControllerInfo* found = nullptr;
+  try {
+    found = &robot.Controller(kind);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file, 0, "", e.what());
+  }
+  const GeneratedControllerInfo& info = *found;
+  // Output feedback never reads q_m; it may be left out.
+  const bool needs_q_m = kind != "ofb";
   if (!point.is_object()) throw InputError(file, 0, "", "expected a JSON object");
   const size_t n = robot.dof;
   static const std::set<std::string> kKeys = {"t", "q", "q_m", "qd_jet", "gains", "state"};
   for (const auto& [k, v] : point.items())
     if (!kKeys.count(k)) throw InputError(file, 0, k, "unknown key (known: t, q, q_m, qd_jet, gains, state)");
   for (const char* k : {"q", "q_m", "qd_jet", "gains"})
-    if (!point.contains(k)) throw InputError(file, 0, k, "missing required key");
-  const std::vector<double> q = Numbers(point["q"], file, "q", n), q_m = Numbers(point["q_m"], file, "q_m", n);
+    if (!point.contains(k) && (needs_q_m || std::string(k) != "q_m"))
+      throw InputError(file, 0, k, "missing required key");
+  const std::vector<double> q = Numbers(point["q"], file, "q", n),
+                            q_m = point.contains("q_m") ? Numbers(point["q_m"], file, "q_m", n)
+                                                        : std::vector<double>(n, 0.0);
   if (!point["qd_jet"].is_array() || point["qd_jet"].size() != 5)
     throw InputError(file, 0, "qd_jet", "expected five rows: q_d and its first four time derivatives");
   std::vector<double> jet;
@@ -66,11 +76,10 @@ OJson EvaluateAt(const RobotModel& robot, const Json& point, const std::vector<s
   for (const auto& [k, v] : point["gains"].items()) gains[k] = Numbers(v, file, "gains." + k, 0);
   std::vector<double> packed;
   try {
-    packed = PackPsfbGains(robot, gains);
+    packed = PackGains(robot, kind, gains);
   } catch (const std::invalid_argument& e) {
     throw InputError(file, 0, "gains", e.what());
   }
-  const PsfbInfo& info = robot.psfb;
   std::vector<double> x(info.num_states);
   info.f.initial_state(jet.data(), q.data(), q_m.data(), packed.data(), x.data());
   if (point.contains("state")) {
@@ -88,6 +97,7 @@ OJson EvaluateAt(const RobotModel& robot, const Json& point, const std::vector<s
   const int status = info.f.intermediates(jet.data(), q.data(), q_m.data(), x.data(), packed.data(), inter.data());
   OJson out;
   out["robot"] = robot.name;
+  out["controller"] = kind;
   if (point.contains("t")) out["t"] = point["t"];
   if (status != 0) {
     out["status"] = "error: tanh-filter output y_" + std::to_string(status) + " has left (-1, 1)";
@@ -120,11 +130,14 @@ std::function<int()> AddEvalCommand(CLI::App& app) {
   struct Options {
     std::string robot, point;
     std::vector<std::string> names;
+    std::string kind = "psfb";
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("eval", "evaluate the generated controller's named intermediates at a point (JSON)");
+  auto* cmd = app.add_subcommand("eval", "evaluate a generated controller's named intermediates at a point (JSON)");
   cmd->add_option("robot", o->robot, "generated robot name")->required();
   cmd->add_option("point", o->point, "JSON file with q, q_m, qd_jet, gains[, state, t]; - for stdin")->required();
+  cmd->add_option("--controller", o->kind, "generated controller: psfb (default) or ofb (q_m may be omitted)")
+      ->check(CLI::IsMember({"psfb", "ofb"}));
   cmd->add_option("--name", o->names, "output to print (repeatable; default all): q_md, Omega_1, u, x_dot, ...");
   return [o, cmd]() -> int {
     if (!*cmd) return -1;
@@ -140,7 +153,7 @@ std::function<int()> AddEvalCommand(CLI::App& app) {
     } catch (const Json::parse_error& e) {
       throw InputError(o->point, 0, "", std::string("malformed JSON: ") + e.what());
     }
-    std::cout << EvaluateAt(FindRobot(o->robot), point, o->names, o->point).dump(2) << "\n";
+    std::cout << EvaluateAt(FindRobot(o->robot), point, o->names, o->point, o->kind).dump(2) << "\n";
     return 0;
   };
 }

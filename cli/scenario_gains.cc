@@ -26,8 +26,10 @@ ScenarioGains ReadScenarioGains(const std::string& path) {
   const YAML::Node c = root["controller"];
   if (!c || !c["gains"]) throw InputError(path, 0, "controller.gains", "missing required key");
   const std::string name = c["name"] ? c["name"].as<std::string>() : "psfb";
-  if (name != "psfb" && name != "emk")
-    throw InputError(path, line(c["name"]), "controller.name", "gains can be analysed for psfb and emk, not '" + name + "'");
+  if (name != "psfb" && name != "emk" && name != "ofb")
+    throw InputError(path, line(c["name"]), "controller.name",
+                     "gains can be analysed for psfb, emk and ofb, not '" + name + "'");
+  const std::string kind = name == "ofb" ? "ofb" : "psfb";
   PsfbGainMap gains;
   for (const auto& kv : c["gains"]) {
     const std::string key = kv.first.as<std::string>();
@@ -39,11 +41,11 @@ ScenarioGains ReadScenarioGains(const std::string& path) {
   }
   std::vector<double> packed;
   try {
-    packed = PackPsfbGains(*robot, gains);
+    packed = PackGains(*robot, kind, gains);
   } catch (const std::invalid_argument& e) {
     throw InputError(path, line(c["gains"]), "controller.gains", e.what());
   }
-  return {robot, name, gains, name == "emk" ? EmkGains(*robot, packed) : packed};
+  return {robot, name, kind, gains, name == "emk" ? EmkGains(*robot, packed) : packed};
 }
 
 

@@ -13,7 +13,8 @@ namespace rlfj::cli {
 // controller.gains; other keys are ignored).
 struct ScenarioGains {
   const RobotModel* robot = nullptr;
-  std::string controller;  // psfb or emk
+  std::string controller;  // psfb, emk or ofb
+  std::string kind;        // the generated controller: psfb (also for emk) or ofb
   PsfbGainMap gains;       // as written
   std::vector<double> packed;  // packed; for emk with the estimates at the truth
 };

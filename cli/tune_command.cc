@@ -23,8 +23,9 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
     bool force = false;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("tune", "search PSFB gains that make the sampled-data loop stable at rest");
-  cmd->add_option("scenario", o->scenario, "scenario with a psfb controller (its gains are the start)")->required();
+  auto* cmd = app.add_subcommand("tune", "search PSFB or OFB gains that make the sampled-data loop stable at rest");
+  cmd->add_option("scenario", o->scenario, "scenario with a psfb or ofb controller (its gains are the start)")
+      ->required();
   cmd->add_option("-o,--output", o->out, "tuned scenario to write")->required();
   cmd->add_option("--rate", o->rate, "sample rate, Hz")->check(CLI::PositiveNumber);
   cmd->add_option("--scheme", o->scheme, "controller discretisation: euler, exact or backward")
@@ -40,6 +41,8 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
     if (fs::exists(o->out) && !o->force) throw std::runtime_error(o->out + ": exists; pass --force to overwrite it");
     const ScenarioGains sg = ReadScenarioGains(o->scenario);
     TuningOptions opt;
+    opt.kind = sg.kind;
+    if (sg.kind == "ofb") opt.blocks = kOfbTunedBlocks;
     opt.sample_rate = o->rate;
     opt.max_factor = o->max_factor;
     opt.scheme = o->scheme == "exact"      ? Discretisation::kExact
@@ -47,6 +50,7 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
                                            : Discretisation::kForwardEuler;
     opt.max_evaluations = o->evaluations;
     if (o->along > 0) {
+      if (sg.kind != "psfb") throw std::runtime_error(o->scenario + ": --along is implemented for psfb and emk");
       const AlongResult a = TuneGainsAlong(o->scenario, sg.gains, o->along, opt);
       std::string text = fmt::format(
           "rlfj tune --along {}: {} candidates simulated over {} s of {}; score {:.6g} -> {:.6g} ({})\n"
@@ -74,7 +78,7 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
       }
     }
     if (root["name"]) root["name"] = root["name"].as<std::string>() + "_tuned";
-    root["description"] = fmt::format("{} - PSFB gains tuned by rlfj tune for {} Hz (see header)",
+    root["description"] = fmt::format("{} - gains tuned by rlfj tune for {} Hz (see header)",
                                       root["description"] ? root["description"].as<std::string>() : "", o->rate);
     YAML::Emitter em;
     em << root;

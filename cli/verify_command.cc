@@ -30,12 +30,14 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
   model->add_option("--seed", o->model.seed, "random seed");
 
   auto* controller = verify->add_subcommand(
-      "controller", "check every derived time derivative of the PSFB controller against complex-step and FD");
+      "controller", "check every derived time derivative of a generated controller against complex-step and FD");
   controller->add_option("robot", o->robot, "generated robot name (generated/<robot>)")->required();
   controller->add_option("--points", o->controller.points, "random closed-loop points")->check(CLI::PositiveNumber);
   controller->add_option("--seed", o->controller.seed, "random seed");
+  controller->add_option("--controller", o->controller.kind, "generated controller: psfb (Sections 3-4) or ofb (Section 5)")
+      ->check(CLI::IsMember({"psfb", "ofb"}));
   controller->add_option("--along", o->along,
-                         "check at states along this scenario's simulated run (psfb/emk) instead of random points");
+                         "check at states along this scenario's simulated run (psfb/emk/ofb) instead of random points");
 
   auto* gains = verify->add_subcommand(
       "gains", "the sufficient gain condition (79) and the eigenvalues of the linearised closed loop at rest");
@@ -53,21 +55,24 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
       if (q_d0.empty()) q_d0.assign(robot->dof, 0.0);
       if (static_cast<int>(q_d0.size()) != robot->dof)
         throw InputError("--at", 0, "", "expected " + std::to_string(robot->dof) + " values");
-      const GainCondition c = EvaluateCondition79(*robot, packed);
-      const ClosedLoopPoint rest = RestPoint(*robot, packed, q_d0);
+      // (79) is the PSFB's condition; the OFB's (97) needs ζ1 of (26), which
+      // only a run can estimate (rlfj verify lyapunov).
+      const bool psfb = sg.kind == "psfb";
+      const GainCondition c = psfb ? EvaluateCondition79(*robot, packed) : GainCondition{};
+      const ClosedLoopPoint rest = RestPoint(*robot, packed, q_d0, sg.kind);
       const Linearisation lin = LineariseClosedLoop(*robot, rest);
       std::vector<SampledLinearisation> sampled;
       for (double rate : o->rates.empty() ? std::vector<double>{2500} : o->rates)
         for (Discretisation d : {Discretisation::kForwardEuler, Discretisation::kExact, Discretisation::kBackwardEuler})
           sampled.push_back(LineariseSampledData(*robot, rest, rate, d));
-      std::cout << FormatGainReport(*robot, c, lin, sampled);
+      std::cout << FormatGainReport(*robot, psfb ? &c : nullptr, lin, sampled);
       return c.violated || !lin.stable() || !sampled.front().stable() ? 1 : 0;
     }
     VerifyReport report;
     if (*model) report = VerifyModel(FindRobot(o->robot), o->model);
     if (*controller) {
       ControllerCheckOptions opt = o->controller;
-      if (!o->along.empty()) opt.at = PointsAlongScenario(o->along, opt.points);
+      if (!o->along.empty()) opt.at = PointsAlongScenario(o->along, opt.points, &opt.kind);
       report = VerifyController(FindRobot(o->robot), opt);
       if (!o->along.empty()) report.subject += " along " + o->along;
     }

@@ -1,9 +1,12 @@
 add_library(rlfj_codegen
   codegen.cc
+  controller_derivation.cc
   dag.cc
   description.cc
   emitter.cc
+  link_design.cc
   model.cc
+  ofb.cc
   psfb.cc)
 target_include_directories(rlfj_codegen PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_codegen

@@ -372,11 +372,12 @@ PlantDescription LoadDescription(const std::string& path) {
       if (!c.IsSequence()) r.Fail(c, "controllers", "expected a list of controller names, e.g. [psfb]");
       for (size_t i = 0; i < c.size(); ++i) {
         const std::string name = r.String(c[i], Reader::Index("controllers", i));
-        if (name != "psfb") r.Fail(c[i], Reader::Index("controllers", i), "unknown controller '" + name + "' (known: psfb)");
+        if (name != "psfb" && name != "ofb")
+          r.Fail(c[i], Reader::Index("controllers", i), "unknown controller '" + name + "' (known: psfb, ofb)");
         d.controllers.push_back(name);
       }
     } else if (d.dof() <= 3) {
-      d.controllers = {"psfb"};
+      d.controllers = {"psfb", "ofb"};
     }
   } catch (const YAML::Exception& e) {
     throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid value: " + e.msg);

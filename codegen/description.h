@@ -75,7 +75,7 @@ struct PlantDescription {
 
   ActuatorData actuators;
 
-  // Controllers to derive and emit (key `controllers`); "psfb" by default for
+  // Controllers to derive and emit (key `controllers`: psfb, ofb); both by default for
   // up to three joints, none for more (the controller's size grows steeply).
   std::vector<std::string> controllers;
 

@@ -1,7 +1,8 @@
 # Every generated/<robot>/model.hpp becomes one translation unit that registers
 # the robot; a new robot is picked up on the next build (CONFIGURE_DEPENDS).
 file(GLOB RLFJ_GENERATED_MODELS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/generated/*/model.hpp)
-file(GLOB RLFJ_GENERATED_CONTROLLERS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/generated/*/psfb.hpp)
+file(GLOB RLFJ_GENERATED_CONTROLLERS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/generated/*/psfb.hpp
+     ${RLFJ_SOURCE_ROOT}/generated/*/ofb.hpp)
 set(RLFJ_ROBOT_NAMES "")
 set(RLFJ_ROBOT_SOURCES "")
 set(RLFJ_REGISTRY_DIR ${CMAKE_CURRENT_BINARY_DIR}/registry)
@@ -10,22 +11,21 @@ foreach(header ${RLFJ_GENERATED_MODELS})
   get_filename_component(robot ${dir} NAME)
   list(APPEND RLFJ_ROBOT_NAMES ${robot})
   set(src ${RLFJ_REGISTRY_DIR}/robot_${robot}.cc)
-  if(EXISTS ${dir}/psfb.hpp)
-    set(psfb_include "#include \"generated/${robot}/psfb.hpp\"")
-    set(psfb_set "  m.psfb = RLFJ_PSFB_INFO(${robot});")
-  else()
-    set(psfb_include "")
-    set(psfb_set "")
-  endif()
+  set(controller_includes "")
+  set(controller_sets "")
+  foreach(kind psfb ofb)
+    if(EXISTS ${dir}/${kind}.hpp)
+      string(APPEND controller_includes "#include \"generated/${robot}/${kind}.hpp\"\n")
+      string(APPEND controller_sets "  m.${kind} = RLFJ_CONTROLLER_INFO(${robot}, ${kind});\n")
+    endif()
+  endforeach()
   file(CONFIGURE OUTPUT ${src} CONTENT
 "#include \"generated/${robot}/model.hpp\"
-${psfb_include}
-#include \"runtime/robot_model.h\"
+${controller_includes}#include \"runtime/robot_model.h\"
 namespace rlfj::registry {
 RobotModel Make_${robot}() {
   RobotModel m = RLFJ_ROBOT_MODEL(${robot});
-${psfb_set}
-  return m;
+${controller_sets}  return m;
 }
 }  // namespace rlfj::registry
 ")
@@ -65,7 +65,7 @@ target_include_directories(rlfj_robots PUBLIC ${RLFJ_SOURCE_ROOT} PRIVATE ${RLFJ
 set_property(GLOBAL PROPERTY RLFJ_ROBOT_NAMES "${RLFJ_ROBOT_NAMES}")
 
 # The generated controllers as rlfj::Controller, and their gains.
-add_library(rlfj_runtime psfb_controller.cc psfb_gains.cc)
+add_library(rlfj_runtime generated_controller.cc psfb_gains.cc)
 target_include_directories(rlfj_runtime PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_runtime PUBLIC rlfj_robots Eigen3::Eigen)
 

@@ -4,7 +4,7 @@
 #include <mutex>
 
 #include "codegen/input_error.h"
-#include "runtime/psfb_controller.h"
+#include "runtime/generated_controller.h"
 #include "runtime/psfb_gains.h"
 #include "runtime/rigid_pd.h"
 
@@ -22,6 +22,7 @@ Registry& TheRegistry() {
     r->factories["rigid_pd"] = MakeRigidPd;
     r->factories["psfb"] = MakePsfb;
     r->factories["emk"] = MakeEmk;
+    r->factories["ofb"] = MakeOfb;
     return r;
   }();
   return *registry;
@@ -79,7 +80,12 @@ std::unique_ptr<Controller> MakeRigidPd(const RobotModel& robot, const YamlField
 
 namespace {
 
-std::vector<double> PackedPsfbGains(const RobotModel& robot, const YamlField& gains) {
+std::vector<double> PackedGains(const RobotModel& robot, const char* kind, const YamlField& gains) {
+  try {
+    robot.Controller(kind);
+  } catch (const std::invalid_argument& e) {
+    gains.Fail(e.what());
+  }
   PsfbGainMap map;
   for (const std::string& key : gains.Keys()) {
     const YamlField v = gains[key];
@@ -90,7 +96,7 @@ std::vector<double> PackedPsfbGains(const RobotModel& robot, const YamlField& ga
     }
   }
   try {
-    return PackPsfbGains(robot, map);
+    return PackGains(robot, kind, map);
   } catch (const std::invalid_argument& e) {
     gains.Fail(e.what());
   }
@@ -99,13 +105,16 @@ std::vector<double> PackedPsfbGains(const RobotModel& robot, const YamlField& ga
 }  // namespace
 
 std::unique_ptr<Controller> MakePsfb(const RobotModel& robot, const YamlField& gains) {
-  if (!robot.psfb.available) gains.Fail(std::string("robot '") + robot.name + "' has no generated PSFB controller");
-  return std::make_unique<PsfbController>(robot, PackedPsfbGains(robot, gains), "psfb");
+  return std::make_unique<GeneratedController>(robot, "psfb", PackedGains(robot, "psfb", gains));
 }
 
 std::unique_ptr<Controller> MakeEmk(const RobotModel& robot, const YamlField& gains) {
-  if (!robot.psfb.available) gains.Fail(std::string("robot '") + robot.name + "' has no generated PSFB controller");
-  return std::make_unique<PsfbController>(robot, EmkGains(robot, PackedPsfbGains(robot, gains)), "emk");
+  return std::make_unique<GeneratedController>(robot, "psfb", EmkGains(robot, PackedGains(robot, "psfb", gains)),
+                                               "emk");
+}
+
+std::unique_ptr<Controller> MakeOfb(const RobotModel& robot, const YamlField& gains) {
+  return std::make_unique<GeneratedController>(robot, "ofb", PackedGains(robot, "ofb", gains));
 }
 
 }  // namespace rlfj

@@ -35,11 +35,15 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const RobotM
 // gravity | rigid | flexible, default none).
 std::unique_ptr<Controller> MakeRigidPd(const RobotModel& robot, const YamlField& gains);
 
-// The generated adaptive PSFB controller (runtime/psfb_controller.h) with its
+// The generated adaptive PSFB controller (runtime/generated_controller.h) with its
 // gains by block name (runtime/psfb_gains.h), and the same controller with the
 // estimates fixed at the truth and no adaptation ("emk").
 std::unique_ptr<Controller> MakePsfb(const RobotModel& robot, const YamlField& gains);
 std::unique_ptr<Controller> MakeEmk(const RobotModel& robot, const YamlField& gains);
+
+// The generated adaptive output-feedback controller of Section 5 (docs/ofb.md),
+// gains by block name; J, B, K_m default to the description's values.
+std::unique_ptr<Controller> MakeOfb(const RobotModel& robot, const YamlField& gains);
 
 }  // namespace rlfj
 

@@ -6,20 +6,12 @@
 namespace rlfj {
 namespace {
 
-const PsfbInfo& RequirePsfb(const RobotModel& robot) {
-  if (!robot.psfb.available)
-    throw std::invalid_argument("robot '" + robot.name +
-                                "' has no generated PSFB controller (add 'controllers: [psfb]' to its description "
-                                "and rerun rlfj codegen)");
-  return robot.psfb;
-}
-
 bool IsInitialEstimate(const std::string& name) { return name.size() > 1 && name.back() == '0'; }
 
 }  // namespace
 
-std::vector<double> PackPsfbGains(const RobotModel& robot, const PsfbGainMap& gains) {
-  const PsfbInfo& info = RequirePsfb(robot);
+std::vector<double> PackGains(const RobotModel& robot, std::string_view kind, const PsfbGainMap& gains) {
+  const GeneratedControllerInfo& info = robot.Controller(kind);
   std::vector<double> packed(info.num_gains, 0.0);
   std::set<std::string> known;
   for (const BlockInfo& b : info.gain_blocks) {
@@ -32,16 +24,23 @@ std::vector<double> PackPsfbGains(const RobotModel& robot, const PsfbGainMap& ga
       v = {robot.J_bar};
     } else if (b.name == "K_m_bar") {
       v = {robot.K_m_bar};
+    } else if (b.name == "J") {
+      v = robot.J;
+    } else if (b.name == "B") {
+      v = robot.B;
+    } else if (b.name == "K_m") {
+      v = robot.K_m;
     } else if (IsInitialEstimate(b.name)) {
       v = {0.0};
     } else {
       throw std::invalid_argument("gain '" + b.name + "' is missing (" + std::to_string(b.size()) + " value" +
                                   (b.size() > 1 ? "s" : "") + ")");
     }
-    if (v.size() == 1) v.assign(b.size(), v[0]);
+    const size_t given = v.size();
+    if (given == 1) v.assign(b.size(), v[0]);
     if (static_cast<int>(v.size()) != b.size())
       throw std::invalid_argument("gain '" + b.name + "' needs " + std::to_string(b.size()) + " values, got " +
-                                  std::to_string(it->second.size()));
+                                  std::to_string(given));
     for (int k = 0; k < b.size(); ++k) {
       if (!IsInitialEstimate(b.name) && !(v[k] >= 0))
         throw std::invalid_argument("gain '" + b.name + "' entry " + std::to_string(k) + " must be >= 0");
@@ -72,10 +71,10 @@ PsfbTruth TruePsfbParameters(const RobotModel& robot) {
 }
 
 std::vector<double> EmkGains(const RobotModel& robot, std::vector<double> packed) {
-  const PsfbInfo& info = RequirePsfb(robot);
+  const GeneratedControllerInfo& info = robot.Controller("psfb");
   const PsfbTruth truth = TruePsfbParameters(robot);
   auto set = [&](const char* name, const std::vector<double>* values) {
-    const BlockInfo& b = PsfbInfo::Find(info.gain_blocks, name);
+    const BlockInfo& b = GeneratedControllerInfo::Find(info.gain_blocks, name);
     for (int k = 0; k < b.size(); ++k) packed[b.offset + k] = values ? (*values)[k] : 0.0;
   };
   set("Gamma", nullptr);

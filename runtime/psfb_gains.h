@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/robot_model.h"
@@ -15,11 +16,17 @@ namespace rlfj {
 // theta_L_hat0, theta_f_hat0 initial estimates).
 using PsfbGainMap = std::map<std::string, std::vector<double>>;
 
-// Packs `gains` into the generated layout. A block given as one value is
-// broadcast to its size; the initial estimates default to zero and J_bar,
-// K_m_bar to the description's bounds. Throws std::invalid_argument naming the
-// block for an unknown, missing, wrongly sized or (for gains) negative entry.
-std::vector<double> PackPsfbGains(const RobotModel& robot, const PsfbGainMap& gains);
+// Packs `gains` into the layout of the robot's generated controller `kind`
+// (psfb or ofb). A block given as one value is broadcast to its size; the
+// initial estimates default to zero, J_bar and K_m_bar to the description's
+// bounds, and ofb's known actuator parameters J, B, K_m to the description's
+// values. Throws std::invalid_argument naming the block for an unknown,
+// missing, wrongly sized or (for gains) negative entry.
+std::vector<double> PackGains(const RobotModel& robot, std::string_view kind, const PsfbGainMap& gains);
+
+inline std::vector<double> PackPsfbGains(const RobotModel& robot, const PsfbGainMap& gains) {
+  return PackGains(robot, "psfb", gains);
+}
 
 // The exact-model-knowledge variant (emk): the same gains with the estimates
 // fixed at the true values, Φ_v = K_mx⁻¹ θ_x (eq. 20), θ_L = (J_i, B_i, K_mi),

@@ -30,11 +30,12 @@ struct ModelFunctions {
   void (*printed_coriolis_matrix)(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* V_m) = nullptr;
 };
 
-// Pointers to a robot's generated PSFB controller (generated/<robot>/psfb.hpp).
-// derivative and intermediates return 0, or i+1 when the tanh filter output
-// y_i has left (−1, 1).
+// Pointers to one of a robot's generated controllers (generated/<robot>/psfb.hpp,
+// ofb.hpp), which share this interface; the output-feedback controller never
+// reads q_m. derivative and intermediates return 0, or i+1 when the tanh
+// filter output y_i has left (−1, 1).
 template <typename Scalar>
-struct PsfbFunctions {
+struct GeneratedControllerFunctions {
   int (*derivative)(const Scalar* qd_jet, const Scalar* q, const Scalar* q_m, const Scalar* x, const Scalar* gains,
                     Scalar* u, Scalar* x_dot) = nullptr;
   int (*intermediates)(const Scalar* qd_jet, const Scalar* q, const Scalar* q_m, const Scalar* x,
@@ -50,13 +51,15 @@ struct BlockInfo {
   int size() const { return rows * cols; }
 };
 
-struct PsfbInfo {
+// A generated controller's layouts (meta.json "psfb" / "ofb") and functions.
+struct GeneratedControllerInfo {
+  std::string kind;  // "psfb" or "ofb"
   bool available = false;
   int num_states = 0, num_gains = 0, num_intermediates = 0;
   std::vector<std::string> state_names, gain_names, intermediate_names;
   std::vector<BlockInfo> state_blocks, gain_blocks, intermediate_blocks;
-  PsfbFunctions<double> f;
-  PsfbFunctions<std::complex<double>> c;
+  GeneratedControllerFunctions<double> f;
+  GeneratedControllerFunctions<std::complex<double>> c;
 
   // The block called `name`; throws std::invalid_argument when there is none.
   static const BlockInfo& Find(const std::vector<BlockInfo>& blocks, std::string_view name);
@@ -77,7 +80,13 @@ struct RobotModel {
   double J_bar = 0, K_m_bar = 0;  // Assumption 2
   ModelFunctions<double> f;
   ModelFunctions<std::complex<double>> c;
-  PsfbInfo psfb;  // available only when the description asked for it
+  // Available only when the description asked for them (`controllers:`).
+  GeneratedControllerInfo psfb;  // Sections 3–4
+  GeneratedControllerInfo ofb;   // Section 5 (docs/ofb.md)
+
+  // psfb or ofb by kind; throws std::invalid_argument for another kind or
+  // when the robot has no such generated controller.
+  const GeneratedControllerInfo& Controller(std::string_view kind) const;
 };
 
 // Every robot found in generated/ when the project was configured.
@@ -131,19 +140,21 @@ const RobotModel& FindRobot(std::string_view name);
     return m;                                                                                         \
   }()
 
-#define RLFJ_PSFB_FUNCTIONS(ns, T)            \
+#define RLFJ_CONTROLLER_FUNCTIONS(ns, T)      \
   [] {                                        \
-    ::rlfj::PsfbFunctions<T> fn;              \
+    ::rlfj::GeneratedControllerFunctions<T> fn; \
     fn.derivative = &ns::derivative<T>;       \
     fn.intermediates = &ns::intermediates<T>; \
     fn.initial_state = &ns::initial_state<T>; \
     return fn;                                \
   }()
 
-#define RLFJ_PSFB_INFO(robot)                                                                            \
+// The GeneratedControllerInfo of namespace rlfj::generated::ROBOT::KIND.
+#define RLFJ_CONTROLLER_INFO(robot, kind_)                                                               \
   [] {                                                                                                   \
-    namespace g = ::rlfj::generated::robot;                                                              \
-    ::rlfj::PsfbInfo info;                                                                               \
+    namespace g = ::rlfj::generated::robot::kind_;                                                       \
+    ::rlfj::GeneratedControllerInfo info;                                                                \
+    info.kind = #kind_;                                                                                  \
     info.available = true;                                                                               \
     info.num_states = g::kNumStates;                                                                     \
     info.num_gains = g::kNumGains;                                                                       \
@@ -155,8 +166,8 @@ const RobotModel& FindRobot(std::string_view name);
     for (const auto& b : g::kGainBlocks) info.gain_blocks.push_back({b.name, b.offset, b.rows, b.cols});   \
     for (const auto& b : g::kIntermediateBlocks)                                                         \
       info.intermediate_blocks.push_back({b.name, b.offset, b.rows, b.cols});                            \
-    info.f = RLFJ_PSFB_FUNCTIONS(g, double);                                                             \
-    info.c = RLFJ_PSFB_FUNCTIONS(g, std::complex<double>);                                               \
+    info.f = RLFJ_CONTROLLER_FUNCTIONS(g, double);                                                       \
+    info.c = RLFJ_CONTROLLER_FUNCTIONS(g, std::complex<double>);                                         \
     return info;                                                                                         \
   }()
 

@@ -9,7 +9,7 @@
 #include "codegen/description.h"
 #include "codegen/model.h"
 #include "codegen/psfb.h"
-#include "runtime/psfb_controller.h"
+#include "runtime/generated_controller.h"
 #include "runtime/psfb_gains.h"
 #include "runtime/robot_model.h"
 #include "verify/controller_checks.h"
@@ -17,9 +17,9 @@
 namespace rlfj {
 namespace {
 
-class GeneratedController : public ::testing::TestWithParam<const char*> {};
+class PsfbIdentities : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(GeneratedController, EveryDerivedIdentityHoldsAlongTheClosedLoop) {
+TEST_P(PsfbIdentities, EveryDerivedIdentityHoldsAlongTheClosedLoop) {
   ControllerCheckOptions options;
   options.points = 100;
   const VerifyReport report = VerifyController(FindRobot(GetParam()), options);
@@ -31,7 +31,7 @@ TEST_P(GeneratedController, EveryDerivedIdentityHoldsAlongTheClosedLoop) {
   std::printf("%s: worst complex-step residual %.3e\n", GetParam(), worst_cs);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, GeneratedController, ::testing::Values("imi2", "spong1", "planar3"),
+INSTANTIATE_TEST_SUITE_P(Robots, PsfbIdentities, ::testing::Values("imi2", "spong1", "planar3"),
                          [](const auto& info) { return std::string(info.param); });
 
 // Ω1 (58) and the drift a implied by (56), written out from the paper with
@@ -44,8 +44,8 @@ TEST(Imi2Controller, MatchesThePapersClosedFormsForOmega1AndA) {
     ASSERT_EQ(r.psfb.f.intermediates(pt.jet.data(), pt.q.data(), pt.q_m.data(), pt.x.data(), pt.gains.data(),
                                      I.data()),
               0);
-    auto blk = [&](const char* name) { return PsfbInfo::Find(r.psfb.intermediate_blocks, name); };
-    auto gain = [&](const char* name, int k = 0) { return pt.gains[PsfbInfo::Find(r.psfb.gain_blocks, name).offset + k]; };
+    auto blk = [&](const char* name) { return GeneratedControllerInfo::Find(r.psfb.intermediate_blocks, name); };
+    auto gain = [&](const char* name, int k = 0) { return pt.gains[GeneratedControllerInfo::Find(r.psfb.gain_blocks, name).offset + k]; };
     const BlockInfo Yx = blk("Y_dx"), Yxd = blk("Y_dx_dot"), Phi = blk("Phi_v_hat"), O1 = blk("Omega_1"), a = blk("a"),
                     e = blk("e"), y = blk("y");
     const int np = Phi.size();
@@ -87,8 +87,8 @@ TEST(PsfbDerivation, RejectsAControllerThatUsesTheLinkVelocity) {
 TEST(GeneratedPsfb, ReportsTheTanhFilterLeavingItsDomainInsteadOfNaN) {
   const RobotModel& r = FindRobot("imi2");
   ClosedLoopPoint pt = RandomClosedLoopPoints(r, 1, 9)[0];
-  const BlockInfo p = PsfbInfo::Find(r.psfb.state_blocks, "p");
-  const double k2 = pt.gains[PsfbInfo::Find(r.psfb.gain_blocks, "k").offset + 1];
+  const BlockInfo p = GeneratedControllerInfo::Find(r.psfb.state_blocks, "p");
+  const double k2 = pt.gains[GeneratedControllerInfo::Find(r.psfb.gain_blocks, "k").offset + 1];
   std::vector<double> u(2), xd(r.psfb.num_states), I(r.psfb.num_intermediates);
   auto call = [&] { return r.psfb.f.derivative(pt.jet.data(), pt.q.data(), pt.q_m.data(), pt.x.data(), pt.gains.data(), u.data(), xd.data()); };
   EXPECT_EQ(call(), 0);
@@ -97,7 +97,7 @@ TEST(GeneratedPsfb, ReportsTheTanhFilterLeavingItsDomainInsteadOfNaN) {
   pt.x[p.offset + 1] = NAN;
   EXPECT_EQ(call(), 2);
   EXPECT_EQ(r.psfb.f.intermediates(pt.jet.data(), pt.q.data(), pt.q_m.data(), pt.x.data(), pt.gains.data(), I.data()), 2);
-  const ControllerStatus s = PsfbStatus(2, "psfb");
+  const ControllerStatus s = GeneratedControllerStatus(2, "psfb");
   EXPECT_FALSE(s.ok);
   EXPECT_NE(s.message.find("y_2"), std::string::npos);
 }
@@ -111,10 +111,10 @@ TEST(PsfbGains, PacksBroadcastsAndNamesBadEntries) {
                    {"Gamma_f", {0.0}}};
   const std::vector<double> packed = PackPsfbGains(r, g);
   ASSERT_EQ(static_cast<int>(packed.size()), r.psfb.num_gains);
-  const BlockInfo gamma = PsfbInfo::Find(r.psfb.gain_blocks, "Gamma");
+  const BlockInfo gamma = GeneratedControllerInfo::Find(r.psfb.gain_blocks, "Gamma");
   EXPECT_EQ(gamma.size(), 10);  // n p = 2 × 5
   for (int c = 0; c < gamma.size(); ++c) EXPECT_EQ(packed[gamma.offset + c], 0.1);
-  EXPECT_EQ(packed[PsfbInfo::Find(r.psfb.gain_blocks, "J_bar").offset], 3.0);  // from robots/imi2.yaml
+  EXPECT_EQ(packed[GeneratedControllerInfo::Find(r.psfb.gain_blocks, "J_bar").offset], 3.0);  // from robots/imi2.yaml
   auto error = [&](PsfbGainMap bad) {
     try {
       PackPsfbGains(r, bad);
@@ -138,7 +138,7 @@ TEST(PsfbGains, PacksBroadcastsAndNamesBadEntries) {
 
   // emk: estimates at the truth (eq. 20 and the definitions of θ_L, θ_f), no adaptation.
   const std::vector<double> emk = EmkGains(r, packed);
-  const BlockInfo phi0 = PsfbInfo::Find(r.psfb.gain_blocks, "Phi_v_hat0"), thf0 = PsfbInfo::Find(r.psfb.gain_blocks, "theta_f_hat0");
+  const BlockInfo phi0 = GeneratedControllerInfo::Find(r.psfb.gain_blocks, "Phi_v_hat0"), thf0 = GeneratedControllerInfo::Find(r.psfb.gain_blocks, "theta_f_hat0");
   EXPECT_NEAR(emk[phi0.offset + 0], 5.68 / 150, 1e-15);  // θ_1 / K_m1
   EXPECT_NEAR(emk[phi0.offset + 5 + 2], 0.10 / 18, 1e-15);  // θ_3 / K_m2
   EXPECT_NEAR(emk[thf0.offset + 3 + 1], 18 / 0.2, 1e-12);   // K_m2 / J_2

@@ -2,6 +2,7 @@
 #define RLFJ_VERIFY_CLOSED_LOOP_H_
 
 #include <complex>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -19,24 +20,25 @@ struct ClosedLoopEval {
   int status = 0;
 };
 
-// The generated PSFB controller closed around the true plant of eq. (1), for
-// double or std::complex<double> (complex-step derivatives).
+// A generated controller (psfb or ofb) closed around the true plant of eq. (1),
+// for double or std::complex<double> (complex-step derivatives).
 template <typename S>
 class ClosedLoop {
  public:
-  explicit ClosedLoop(const RobotModel& r) : r_(r), n_(r.dof), plant_(r, TrueParameters(r)) {}
+  explicit ClosedLoop(const RobotModel& r, std::string_view kind = "psfb")
+      : c_(r.Controller(kind)), n_(r.dof), plant_(r, TrueParameters(r)) {}
 
   ClosedLoopEval<S> operator()(const std::vector<S>& q, const std::vector<S>& qdot, const std::vector<S>& qm,
                      const std::vector<S>& qmdot, const std::vector<S>& x, const std::vector<S>& jet,
                      const std::vector<S>& gains) const {
-    const auto& psfb = Fns();
+    const auto& fns = Fns();
     ClosedLoopEval<S> ev;
-    ev.inter.resize(r_.psfb.num_intermediates);
+    ev.inter.resize(c_.num_intermediates);
     ev.u.resize(n_);
-    ev.x_dot.resize(r_.psfb.num_states);
-    ev.status = psfb.intermediates(jet.data(), q.data(), qm.data(), x.data(), gains.data(), ev.inter.data());
+    ev.x_dot.resize(c_.num_states);
+    ev.status = fns.intermediates(jet.data(), q.data(), qm.data(), x.data(), gains.data(), ev.inter.data());
     if (ev.status) return ev;
-    ev.status = psfb.derivative(jet.data(), q.data(), qm.data(), x.data(), gains.data(), ev.u.data(), ev.x_dot.data());
+    ev.status = fns.derivative(jet.data(), q.data(), qm.data(), x.data(), gains.data(), ev.u.data(), ev.x_dot.data());
     // Plant, eq. (1), with the description's true parameters.
     std::vector<S> X;
     for (const auto* v : {&q, &qdot, &qm, &qmdot}) X.insert(X.end(), v->begin(), v->end());
@@ -48,10 +50,10 @@ class ClosedLoop {
   }
 
  private:
-  const PsfbFunctions<S>& Fns() const {
-    if constexpr (std::is_same_v<S, double>) return r_.psfb.f; else return r_.psfb.c;
+  const GeneratedControllerFunctions<S>& Fns() const {
+    if constexpr (std::is_same_v<S, double>) return c_.f; else return c_.c;
   }
-  const RobotModel& r_;
+  const GeneratedControllerInfo& c_;
   int n_;
   Plant plant_;
 };

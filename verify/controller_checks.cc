@@ -8,26 +8,18 @@
 #include "codegen/uniform.h"
 #include "runtime/psfb_gains.h"
 #include "verify/closed_loop.h"
+#include "verify/flow_rates.h"
 
 namespace rlfj {
 namespace {
 
 using Cplx = std::complex<double>;
-constexpr double kComplexStep = 1e-30;
-
-// Residual relative to the largest of both sides and of `terms`, the largest
-// summand of the identity: where big terms cancel (J⁻¹u in r̃̇, say), rounding
-// is relative to them, not to their small difference.
-double Rel(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double terms = 0) {
-  const double scale = std::max({a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), terms});
-  const double diff = (a - b).cwiseAbs().maxCoeff();
-  return scale == 0 ? diff : diff / scale;
-}
 
 }  // namespace
 
-std::vector<ClosedLoopPoint> RandomClosedLoopPoints(const RobotModel& robot, int count, uint64_t seed) {
-  if (!robot.psfb.available) throw std::invalid_argument("robot '" + robot.name + "' has no generated PSFB controller");
+std::vector<ClosedLoopPoint> RandomClosedLoopPoints(const RobotModel& robot, int count, uint64_t seed,
+                                                    std::string_view kind) {
+  const GeneratedControllerInfo& info = robot.Controller(kind);
   const int n = robot.dof;
   Uniform rnd(seed);
   auto draw = [&](int size, double lo, double hi) {
@@ -38,8 +30,10 @@ std::vector<ClosedLoopPoint> RandomClosedLoopPoints(const RobotModel& robot, int
   std::vector<ClosedLoopPoint> pts(count);
   for (auto& pt : pts) {
     PsfbGainMap g;
-    for (const BlockInfo& b : robot.psfb.gain_blocks) {
-      if (b.name == "J_bar" || b.name == "K_m_bar") continue;
+    for (const BlockInfo& b : info.gain_blocks) {
+      // Bounds and ofb's known actuator parameters keep the description's
+      // values, so that the observer-error identities hold with the true plant.
+      if (b.name == "J_bar" || b.name == "K_m_bar" || b.name == "J" || b.name == "B" || b.name == "K_m") continue;
       const bool estimate = b.name.back() == '0';
       if (b.name.rfind("k_n", 0) == 0) {
         // Nonlinear damping gains multiply squares of large terms (Ω3 Ω3ᵀ, ...);
@@ -50,33 +44,33 @@ std::vector<ClosedLoopPoint> RandomClosedLoopPoints(const RobotModel& robot, int
       }
       g[b.name] = estimate ? draw(b.size(), -1, 1) : draw(b.size(), 0.2, 2.0);
     }
-    pt.gains = PackPsfbGains(robot, g);
+    pt.kind = std::string(kind);
+    pt.gains = PackGains(robot, kind, g);
     pt.q = draw(n, -M_PI, M_PI);
     pt.q_dot = draw(n, -1, 1);
     pt.q_m = draw(n, -M_PI, M_PI);
     pt.q_m_dot = draw(n, -1, 1);
     pt.jet = draw(6 * n, -1, 1);
-    pt.x = draw(robot.psfb.num_states, -1, 1);
+    pt.x = draw(info.num_states, -1, 1);
     // p = k e + y with |y| <= 0.8 keeps the tanh filter inside its domain.
-    const BlockInfo& p = PsfbInfo::Find(robot.psfb.state_blocks, "p");
-    const BlockInfo& k = PsfbInfo::Find(robot.psfb.gain_blocks, "k");
+    const BlockInfo& p = GeneratedControllerInfo::Find(info.state_blocks, "p");
+    const BlockInfo& k = GeneratedControllerInfo::Find(info.gain_blocks, "k");
     for (int i = 0; i < n; ++i)
       pt.x[p.offset + i] = pt.gains[k.offset + i] * (pt.jet[i] - pt.q[i]) + rnd(-0.8, 0.8);
   }
   return pts;
 }
 
-VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOptions& options) {
-  if (!robot.psfb.available) throw std::invalid_argument("robot '" + robot.name + "' has no generated PSFB controller");
+namespace {
+
+VerifyReport VerifyPsfb(const RobotModel& robot, const std::vector<ClosedLoopPoint>& pts) {
   const int n = robot.dof;
-  const PsfbInfo& info = robot.psfb;
-  const std::vector<ClosedLoopPoint> pts =
-      options.at.empty() ? RandomClosedLoopPoints(robot, options.points, options.seed) : options.at;
-  ClosedLoop<double> loop(robot);
-  ClosedLoop<Cplx> cloop(robot);
-  auto blk = [&](const char* name) { return PsfbInfo::Find(info.intermediate_blocks, name); };
-  auto gblk = [&](const char* name) { return PsfbInfo::Find(info.gain_blocks, name); };
-  auto sblk = [&](const char* name) { return PsfbInfo::Find(info.state_blocks, name); };
+  const GeneratedControllerInfo& info = robot.psfb;
+  ClosedLoop<double> loop(robot, "psfb");
+  ClosedLoop<Cplx> cloop(robot, "psfb");
+  auto blk = [&](const char* name) { return GeneratedControllerInfo::Find(info.intermediate_blocks, name); };
+  auto gblk = [&](const char* name) { return GeneratedControllerInfo::Find(info.gain_blocks, name); };
+  auto sblk = [&](const char* name) { return GeneratedControllerInfo::Find(info.state_blocks, name); };
   const BlockInfo Yx = blk("Y_dx"), Yxd = blk("Y_dx_dot"), Yxdd = blk("Y_dx_ddot"), Phi = blk("Phi_v_hat"),
                   qmd = blk("q_md"), a = blk("a"), O1 = blk("Omega_1"), YL = blk("Y_L"), etaL = blk("eta_L"),
                   etam = blk("eta_m"), O2 = blk("Omega_2"), O3 = blk("Omega_3"), O4 = blk("Omega_4"),
@@ -93,11 +87,26 @@ VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOpti
                                "eta_L_dot of eq. (68)",
                                "u_m_dot: eta_m_dot of (70) + u",
                                "rtilde_dot = A0 rtilde (49)"};
-  std::vector<double> cs[kCount], fd[kCount], ylth, upd_L, upd_f, v02;
+  std::vector<std::vector<double>> cs, fd;
+  std::vector<double> ylth, upd_L, upd_f, v02;
+  // r̃ of eq. (46) with the true actuator parameters, from plant and filter states.
+  const int ni = info.num_intermediates;
+  const BlockInfo s01 = sblk("eps_01"), s02 = sblk("eps_02"), s11 = sblk("eps_11"), s12 = sblk("eps_12"),
+                  s21 = sblk("eps_21"), s22 = sblk("eps_22"), sv1 = sblk("v_01"), sv2 = sblk("v_02");
+  const FlowSignals rtilde = [&](const FlowState& st, const ClosedLoopEval<Cplx>&) {
+    std::vector<Cplx> r(2 * n);
+    for (int i = 0; i < n; ++i) {
+      const double Ji = robot.J[i], Bi = robot.B[i], Ki = robot.K_m[i];
+      const auto x = [&](const BlockInfo& b) { return st.x[b.offset + i]; };
+      r[i] = st.q_m[i] - x(s01) + (Bi * x(s11) + Ki * x(s21) - x(sv1)) / Ji;
+      r[n + i] = st.q_m_dot[i] + Bi / Ji * st.q_m[i] - x(s02) + (Bi * x(s12) + Ki * x(s22) - x(sv2)) / Ji;
+    }
+    return r;
+  };
 
   for (const ClosedLoopPoint& pt : pts) {
-    const ClosedLoopEval<double> ev = loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, {pt.jet.begin(), pt.jet.begin() + 5 * n},
-                                 pt.gains);
+    const ClosedLoopEval<double> ev =
+        loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, {pt.jet.begin(), pt.jet.begin() + 5 * n}, pt.gains);
     if (ev.status) throw std::runtime_error("controller check: tanh filter out of its domain at a check point");
     const auto& g = pt.gains;
     const auto& I = ev.inter;
@@ -107,88 +116,40 @@ VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOpti
     const double alpha1 = gain("alpha1"), alpha2 = gain("alpha2"), alpha3 = gain("alpha3"), kf1 = gain("k_f1"),
                  kf2 = gain("k_f2");
     // True signals the controller cannot see.
-    Eigen::VectorXd eta(n), rt2(n), rt1(n);
-    for (int i = 0; i < n; ++i) {
-      eta[i] = (pt.jet[n + i] - pt.q_dot[i]) + alpha1 * std::tanh(at(e, i)) + alpha2 * at(y, i);  // (21)
-      const double Ji = robot.J[i], Bi = robot.B[i], Ki = robot.K_m[i];
-      rt1[i] = pt.q_m[i] - state("eps_01", i) + (Bi * state("eps_11", i) + Ki * state("eps_21", i) - state("v_01", i)) / Ji;
-      rt2[i] = pt.q_m_dot[i] + Bi / Ji * pt.q_m[i] - state("eps_02", i) +
-               (Bi * state("eps_12", i) + Ki * state("eps_22", i) - state("v_02", i)) / Ji;  // (46)
-    }
-    // Time derivatives of every intermediate along the flow.
-    std::vector<double> Xdot_q = pt.q_dot, Xdot_qm = pt.q_m_dot;
-    auto shifted = [&](double hs, bool complex_step) {
-      std::vector<Cplx> q(n), qd(n), qm(n), qmd_(n), x(pt.x.size()), jet(5 * n), gc(g.begin(), g.end());
-      const Cplx h = complex_step ? Cplx(0, hs) : Cplx(hs, 0);
+    Eigen::VectorXd eta(n), rt1(n), rt2(n);
+    {
+      FlowState here;
+      for (double v : pt.q_m) here.q_m.push_back(v);
+      for (double v : pt.q_m_dot) here.q_m_dot.push_back(v);
+      for (double v : pt.x) here.x.push_back(v);
+      const std::vector<Cplx> r = rtilde(here, {});
       for (int i = 0; i < n; ++i) {
-        q[i] = pt.q[i] + h * pt.q_dot[i];
-        qd[i] = pt.q_dot[i] + h * ev.q_ddot[i];
-        qm[i] = pt.q_m[i] + h * pt.q_m_dot[i];
-        qmd_[i] = pt.q_m_dot[i] + h * ev.q_m_ddot[i];
+        eta[i] = (pt.jet[n + i] - pt.q_dot[i]) + alpha1 * std::tanh(at(e, i)) + alpha2 * at(y, i);  // (21)
+        rt1[i] = r[i].real();
+        rt2[i] = r[n + i].real();
       }
-      for (size_t k = 0; k < x.size(); ++k) x[k] = pt.x[k] + h * ev.x_dot[k];
-      for (int k = 0; k < 5 * n; ++k) jet[k] = pt.jet[k] + h * pt.jet[k + n];
-      return std::tuple{q, qd, qm, qmd_, x, jet, gc};
-    };
-    auto derivative = [&](bool complex_step, double h) {
-      // d/dt of the intermediates, of r̃ and of y.
-      std::vector<double> dI(I.size()), drt(2 * n);
-      auto rt_of = [&](const std::vector<Cplx>& qm, const std::vector<Cplx>& qmdot, const std::vector<Cplx>& x) {
-        std::vector<Cplx> r(2 * n);
-        auto s = [&](const char* name, int k) { return x[sblk(name).offset + k]; };
-        for (int i = 0; i < n; ++i) {
-          const double Ji = robot.J[i], Bi = robot.B[i], Ki = robot.K_m[i];
-          r[i] = qm[i] - s("eps_01", i) + (Bi * s("eps_11", i) + Ki * s("eps_21", i) - s("v_01", i)) / Ji;
-          r[n + i] = qmdot[i] + Bi / Ji * qm[i] - s("eps_02", i) + (Bi * s("eps_12", i) + Ki * s("eps_22", i) - s("v_02", i)) / Ji;
-        }
-        return r;
-      };
-      if (complex_step) {
-        auto [q, qd, qm, qmdot, x, jet, gc] = shifted(kComplexStep, true);
-        const ClosedLoopEval<Cplx> c = cloop(q, qd, qm, qmdot, x, jet, gc);
-        for (size_t k = 0; k < I.size(); ++k) dI[k] = c.inter[k].imag() / kComplexStep;
-        const auto r = rt_of(qm, qmdot, x);
-        for (int k = 0; k < 2 * n; ++k) drt[k] = r[k].imag() / kComplexStep;
-      } else {
-        // Fourth-order central difference along the tangent X + s Ẋ.
-        const double weights[4] = {1.0 / 12, -8.0 / 12, 8.0 / 12, -1.0 / 12}, steps[4] = {-2, -1, 1, 2};
-        for (int j = 0; j < 4; ++j) {
-          auto [q, qd, qm, qmdot, x, jet, gc] = shifted(steps[j] * h, false);
-          const ClosedLoopEval<Cplx> c = cloop(q, qd, qm, qmdot, x, jet, gc);
-          for (size_t k = 0; k < I.size(); ++k) dI[k] += weights[j] * c.inter[k].real() / h;
-          const auto r = rt_of(qm, qmdot, x);
-          for (int k = 0; k < 2 * n; ++k) drt[k] += weights[j] * r[k].real() / h;
-        }
-      }
-      return std::pair{dI, drt};
-    };
-    // Finite differences at several time steps; each identity keeps its best
-    // one, which separates truncation from rounding error.
-        std::vector<double> best_fd(kCount, INFINITY);
-    for (double step : {0.0, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5}) {
-      const bool complex_step = step == 0;
-      const auto [dI, drt] = derivative(complex_step, step);
-      auto d = [&](const BlockInfo& b, int r, int c = 0) { return dI[b.offset + r * b.cols + c]; };
-      Eigen::VectorXd lhs[kCount], rhs[kCount];
-      lhs[kYdot].resize(Yx.size());
-      rhs[kYdot].resize(Yx.size());
-      lhs[kYddot].resize(Yx.size());
-      rhs[kYddot].resize(Yx.size());
+    }
+    auto identities = [&](const std::vector<double>& rates, bool complex_step) {
+      auto d = [&](const BlockInfo& b, int r, int c = 0) { return rates[b.offset + r * b.cols + c]; };
+      std::vector<IdentityResidual> id(kCount);
+      id[kYdot].lhs.resize(Yx.size());
+      id[kYdot].rhs.resize(Yx.size());
+      id[kYddot].lhs.resize(Yx.size());
+      id[kYddot].rhs.resize(Yx.size());
       for (int k = 0; k < Yx.size(); ++k) {
-        lhs[kYdot][k] = dI[Yx.offset + k];
-        rhs[kYdot][k] = I[Yxd.offset + k];
-        lhs[kYddot][k] = dI[Yxd.offset + k];
-        rhs[kYddot][k] = I[Yxdd.offset + k];
+        id[kYdot].lhs[k] = rates[Yx.offset + k];
+        id[kYdot].rhs[k] = I[Yxd.offset + k];
+        id[kYddot].lhs[k] = rates[Yxd.offset + k];
+        id[kYddot].rhs[k] = I[Yxdd.offset + k];
       }
-      for (Id id : {kQmd, kY, kEtaL, kEtaM}) {
-        lhs[id].resize(n);
-        rhs[id].resize(n);
+      for (Id k : {kQmd, kY, kEtaL, kEtaM}) {
+        id[k].lhs.resize(n);
+        id[k].rhs.resize(n);
       }
-      lhs[kPhi].resize(np);
-      rhs[kPhi].resize(np);
-      lhs[kRt].resize(2 * n);
-      rhs[kRt].resize(2 * n);
-      double terms[kCount] = {};
+      id[kPhi].lhs.resize(np);
+      id[kPhi].rhs.resize(np);
+      id[kRt].lhs.resize(2 * n);
+      id[kRt].rhs.resize(2 * n);
       for (int i = 0; i < n; ++i) {
         const double Ji = robot.J[i];
         double o1 = 0, o3 = 0, o4 = 0, yf = 0, ylth_i = 0;
@@ -201,46 +162,40 @@ VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOpti
           yf += at(Yf, i, c) * truth.theta_f[c];
           ylth_i += at(YL, i, c) * truth.theta_L[c];
         }
-        lhs[kQmd][i] = d(qmd, i);
-        rhs[kQmd][i] = at(a, i) + o1;
+        id[kQmd].lhs[i] = d(qmd, i);
+        id[kQmd].rhs[i] = at(a, i) + o1;
         const double yi = at(y, i);
-        lhs[kY][i] = d(y, i);
-        rhs[kY][i] = (1 - yi * yi) * (alpha2 * std::tanh(at(e, i)) - alpha3 * yi) - gain("k", i) * eta[i];
-        lhs[kEtaL][i] = d(etaL, i);
-        rhs[kEtaL][i] = ylth_i / Ji + o1 - rt2[i] - state("v_02", i) / Ji;
+        id[kY].lhs[i] = d(y, i);
+        id[kY].rhs[i] = (1 - yi * yi) * (alpha2 * std::tanh(at(e, i)) - alpha3 * yi) - gain("k", i) * eta[i];
+        id[kEtaL].lhs[i] = d(etaL, i);
+        id[kEtaL].rhs[i] = ylth_i / Ji + o1 - rt2[i] - state("v_02", i) / Ji;
         // η̇_m + u = u̇_m + k_f2 v01 (eq. 59 with v̇02 = −k_f2 v01 + u), checked
         // on u̇_m so that the large u does not hide a wrong term.
-        lhs[kEtaM][i] = d(um, i);
-        rhs[kEtaM][i] = at(O2, i) - kf2 * state("v_01", i) + yf + o3 + o4;
-        lhs[kRt][i] = drt[i];
-        rhs[kRt][i] = -kf1 * rt1[i] + rt2[i];
-        lhs[kRt][n + i] = drt[n + i];
-        rhs[kRt][n + i] = -kf2 * rt1[i];
+        id[kEtaM].lhs[i] = d(um, i);
+        id[kEtaM].rhs[i] = at(O2, i) - kf2 * state("v_01", i) + yf + o3 + o4;
+        id[kRt].lhs[i] = rates[ni + i];
+        id[kRt].rhs[i] = -kf1 * rt1[i] + rt2[i];
+        id[kRt].lhs[n + i] = rates[ni + n + i];
+        id[kRt].rhs[n + i] = -kf2 * rt1[i];
         // d/dt r̃2 contains q̈_m = J⁻¹u − ... and −J⁻¹v̇02 = −J⁻¹u + ..., which cancel.
-        terms[kRt] = std::max(terms[kRt], std::abs(ev.u[i]) / Ji);
-        terms[kEtaL] = std::max({terms[kEtaL], std::abs(ylth_i / Ji), std::abs(o1), std::abs(rt2[i]),
-                                 std::abs(state("v_02", i) / Ji)});
-        terms[kEtaM] = std::max({terms[kEtaM], std::abs(at(O2, i)), std::abs(yf), std::abs(o3), std::abs(o4)});
+        id[kRt].terms = std::max(id[kRt].terms, std::abs(ev.u[i]) / Ji);
+        id[kEtaL].terms = std::max({id[kEtaL].terms, std::abs(ylth_i / Ji), std::abs(o1), std::abs(rt2[i]),
+                                    std::abs(state("v_02", i) / Ji)});
+        id[kEtaM].terms = std::max({id[kEtaM].terms, std::abs(at(O2, i)), std::abs(yf), std::abs(o3), std::abs(o4)});
         if (complex_step) {
-          const double def = robot.J[i] * (at(a, i) - state("eps_02", i)) + robot.B[i] * (pt.q_m[i] + state("eps_12", i)) +
-                             robot.K_m[i] * state("eps_22", i);
+          const double def = robot.J[i] * (at(a, i) - state("eps_02", i)) +
+                             robot.B[i] * (pt.q_m[i] + state("eps_12", i)) + robot.K_m[i] * state("eps_22", i);
           ylth.push_back(std::abs(ylth_i - def) / std::max({std::abs(def), std::abs(ylth_i), 1e-300}));
         }
       }
       for (int k = 0; k < np; ++k) {
         const int i = k / (np / n);
-        lhs[kPhi][k] = d(Phi, k);
-        rhs[kPhi][k] = g[gblk("Gamma").offset + k] * I[Yx.offset + i * np + k] * eta[i];
+        id[kPhi].lhs[k] = d(Phi, k);
+        id[kPhi].rhs[k] = g[gblk("Gamma").offset + k] * I[Yx.offset + i * np + k] * eta[i];
       }
-      for (int id = 0; id < kCount; ++id) {
-        const double r = Rel(lhs[id], rhs[id], terms[id]);
-        if (complex_step)
-          cs[id].push_back(r);
-        else
-          best_fd[id] = std::min(best_fd[id], r);
-      }
-    }
-    for (int id = 0; id < kCount; ++id) fd[id].push_back(best_fd[id]);
+      return id;
+    };
+    CheckIdentitiesAtPoint(cloop, pt, ev, rtilde, kCount, identities, cs, fd);
     // Update laws (61), (73) as emitted in x_dot.
     const BlockInfo thL = sblk("theta_L_hat"), thf = sblk("theta_f_hat");
     Eigen::VectorXd lawL(3 * n), dotL(3 * n), lawf(3 * n), dotf(3 * n);
@@ -265,7 +220,7 @@ VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOpti
     upd_f.push_back(Rel(dotf, lawf));
   }
   VerifyReport report;
-  report.subject = "controller " + robot.name;
+  report.subject = "controller " + robot.name + " (psfb)";
   for (int id = 0; id < kCount; ++id) {
     report.checks.push_back(Summarise(names[id], "complex-step", cs[id], 1e-12));
     report.checks.push_back(Summarise(names[id], "4th-order FD", fd[id], 1e-6,
@@ -276,6 +231,145 @@ VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOpti
   report.checks.push_back(Summarise("theta_L_hat_dot = Gamma_L Y_L' eta_L", "direct", upd_L, 1e-12));
   report.checks.push_back(Summarise("theta_f_hat_dot = Gamma_f Y_f' eta_m", "direct", upd_f, 1e-12));
   return report;
+}
+
+VerifyReport VerifyOfb(const RobotModel& robot, const std::vector<ClosedLoopPoint>& pts) {
+  const int n = robot.dof;
+  const GeneratedControllerInfo& info = robot.ofb;
+  ClosedLoop<double> loop(robot, "ofb");
+  ClosedLoop<Cplx> cloop(robot, "ofb");
+  auto blk = [&](const char* name) { return GeneratedControllerInfo::Find(info.intermediate_blocks, name); };
+  auto gblk = [&](const char* name) { return GeneratedControllerInfo::Find(info.gain_blocks, name); };
+  const BlockInfo Yx = blk("Y_dx"), Yxd = blk("Y_dx_dot"), Yxdd = blk("Y_dx_ddot"), Phi = blk("Phi_v_hat"),
+                  qmd = blk("q_md"), O1 = blk("Omega_1"), O2 = blk("Omega_2"), x1 = blk("x1_hat"),
+                  etaL = blk("eta_L"), x2d = blk("x_2d"), etaa = blk("eta_a"), O3 = blk("Omega_3"),
+                  O4 = blk("Omega_4"), y = blk("y"), e = blk("e");
+  const BlockInfo x2 = GeneratedControllerInfo::Find(info.state_blocks, "x2_hat");
+  const int np = Phi.size();
+
+  enum Id { kYdot, kYddot, kQmd, kY, kPhi, kX1, kX2d, kEtaL, kEtaA, kObs1, kObs2, kCount };
+  const char* names[kCount] = {"Y_dx_dot = d/dt Y_dx",
+                               "Y_dx_ddot = d/dt Y_dx_dot",
+                               "q_md_dot = Omega_1 + Omega_2 eta (92)",
+                               "y_dot of eq. (22)",
+                               "Phi_v_hat_dot = Gamma Y_dx' eta (30)",
+                               "x1_hat_dot = x2_hat - K_m eta (86)-(88)",
+                               "x_2d_dot = Omega_3 + Omega_4 eta (93)",
+                               "eta_L_dot: closed loop (91)",
+                               "eta_a_dot: closed loop (89)",
+                               "x1_tilde_dot = x2_tilde + K_m eta",
+                               "J x2_tilde_dot = -K_m x1_tilde - B x2_tilde"};
+  std::vector<std::vector<double>> cs, fd;
+  for (const ClosedLoopPoint& pt : pts) {
+    const ClosedLoopEval<double> ev =
+        loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, {pt.jet.begin(), pt.jet.begin() + 5 * n}, pt.gains);
+    if (ev.status) throw std::runtime_error("controller check: tanh filter out of its domain at a check point");
+    const auto& g = pt.gains;
+    const auto& I = ev.inter;
+    auto at = [&](const BlockInfo& b, int r, int c = 0) { return I[b.offset + r * b.cols + c]; };
+    auto gain = [&](const char* name, int k = 0) { return g[gblk(name).offset + k]; };
+    const double alpha1 = gain("alpha1"), alpha2 = gain("alpha2"), alpha3 = gain("alpha3"), ks = gain("k_s"),
+                 kn7 = gain("k_n7"), kn8 = gain("k_n8");
+    Eigen::VectorXd eta(n), Km(n), Jk(n), Bk(n);
+    for (int i = 0; i < n; ++i) {
+      eta[i] = (pt.jet[n + i] - pt.q_dot[i]) + alpha1 * std::tanh(at(e, i)) + alpha2 * at(y, i);  // (21)
+      Km[i] = gain("K_m", i);
+      Jk[i] = gain("J", i);
+      Bk[i] = gain("B", i);
+    }
+    Eigen::MatrixXd Om2(n, n), Om4(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        Om2(i, j) = at(O2, i, j);
+        Om4(i, j) = at(O4, i, j);
+      }
+    Eigen::VectorXd eL(n), ea(n), x1t(n), x2t(n);
+    for (int i = 0; i < n; ++i) {
+      eL[i] = at(etaL, i);
+      ea[i] = at(etaa, i);
+      x1t[i] = pt.q_m[i] - at(x1, i);
+      x2t[i] = pt.q_m_dot[i] - pt.x[x2.offset + i];
+    }
+    const Eigen::MatrixXd Om2K = Om2 + 2 * Eigen::MatrixXd(Km.asDiagonal());
+    const Eigen::VectorXd dampL = kn7 * Om2K * (Om2K.transpose() * eL), dampA = kn8 * Om4 * (Om4.transpose() * ea);
+    const Eigen::VectorXd cross_L = (Om2 + Eigen::MatrixXd(Km.asDiagonal())) * eta, cross_a = Om4 * eta;
+    auto identities = [&](const std::vector<double>& rates, bool) {
+      auto d = [&](const BlockInfo& b, int r, int c = 0) { return rates[b.offset + r * b.cols + c]; };
+      std::vector<IdentityResidual> id(kCount);
+      for (Id k : {kYdot, kYddot}) {
+        id[k].lhs.resize(Yx.size());
+        id[k].rhs.resize(Yx.size());
+      }
+      for (int k = 0; k < Yx.size(); ++k) {
+        id[kYdot].lhs[k] = rates[Yx.offset + k];
+        id[kYdot].rhs[k] = I[Yxd.offset + k];
+        id[kYddot].lhs[k] = rates[Yxd.offset + k];
+        id[kYddot].rhs[k] = I[Yxdd.offset + k];
+      }
+      for (Id k : {kQmd, kY, kX1, kX2d, kEtaL, kEtaA, kObs1, kObs2}) {
+        id[k].lhs.resize(n);
+        id[k].rhs.resize(n);
+      }
+      id[kPhi].lhs.resize(np);
+      id[kPhi].rhs.resize(np);
+      const Eigen::VectorXd o2 = Om2 * eta, o4 = Om4 * eta;
+      for (int i = 0; i < n; ++i) {
+        id[kQmd].lhs[i] = d(qmd, i);
+        id[kQmd].rhs[i] = at(O1, i) + o2[i];
+        const double yi = at(y, i);
+        id[kY].lhs[i] = d(y, i);
+        id[kY].rhs[i] = (1 - yi * yi) * (alpha2 * std::tanh(at(e, i)) - alpha3 * yi) - gain("k", i) * eta[i];
+        id[kX1].lhs[i] = d(x1, i);
+        id[kX1].rhs[i] = pt.x[x2.offset + i] - Km[i] * eta[i];
+        id[kX2d].lhs[i] = d(x2d, i);
+        id[kX2d].rhs[i] = at(O3, i) + o4[i];
+        // η̇_L = −k_s η_L − k_n7 (Ω2 + 2K_m)(Ω2 + 2K_m)ᵀ η_L + η_a + (Ω2 + K_m) η.
+        id[kEtaL].lhs[i] = d(etaL, i);
+        id[kEtaL].rhs[i] = -ks * eL[i] - dampL[i] + ea[i] + cross_L[i];
+        id[kEtaL].terms = std::max({id[kEtaL].terms, std::abs(at(O1, i)), std::abs(o2[i]), std::abs(dampL[i])});
+        // η̇_a = −k_s η_a − η_L + Ω4 η − k_n8 Ω4 Ω4ᵀ η_a.
+        id[kEtaA].lhs[i] = d(etaa, i);
+        id[kEtaA].rhs[i] = -ks * ea[i] - eL[i] + cross_a[i] - dampA[i];
+        id[kEtaA].terms = std::max({id[kEtaA].terms, std::abs(at(O3, i)), std::abs(ev.u[i] / Jk[i])});
+        // Observer error with the true plant (known J, B, K_m equal to the truth here).
+        id[kObs1].lhs[i] = pt.q_m_dot[i] - d(x1, i);
+        id[kObs1].rhs[i] = x2t[i] + Km[i] * eta[i];
+        id[kObs2].lhs[i] = Jk[i] * (ev.q_m_ddot[i] - ev.x_dot[x2.offset + i]);
+        id[kObs2].rhs[i] = -Km[i] * x1t[i] - Bk[i] * x2t[i];
+        id[kObs2].terms = std::max(id[kObs2].terms, std::abs(ev.u[i]));
+      }
+      for (int k = 0; k < np; ++k) {
+        const int i = k / (np / n);
+        id[kPhi].lhs[k] = d(Phi, k);
+        id[kPhi].rhs[k] = g[gblk("Gamma").offset + k] * I[Yx.offset + i * np + k] * eta[i];
+      }
+      return id;
+    };
+    CheckIdentitiesAtPoint(cloop, pt, ev, {}, kCount, identities, cs, fd);
+  }
+  VerifyReport report;
+  report.subject = "controller " + robot.name + " (ofb)";
+  for (int id = 0; id < kCount; ++id) {
+    const bool direct = id == kObs2;  // built from x_dot and the plant, no derivative taken
+    report.checks.push_back(Summarise(names[id], direct ? "direct" : "complex-step", cs[id], 1e-12));
+    if (!direct)
+      report.checks.push_back(Summarise(names[id], "4th-order FD", fd[id], 1e-6,
+                                        id == 0 ? "FD: best of time steps 1e-2 ... 1e-5 s per point" : ""));
+  }
+  return report;
+}
+
+}  // namespace
+
+VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOptions& options) {
+  robot.Controller(options.kind);  // throws when the robot has no such controller
+  const std::vector<ClosedLoopPoint> pts =
+      options.at.empty() ? RandomClosedLoopPoints(robot, options.points, options.seed, options.kind) : options.at;
+  for (const ClosedLoopPoint& pt : pts)
+    if (pt.kind != options.kind)
+      throw std::invalid_argument("controller check: a point of controller '" + pt.kind + "' given for '" +
+                                  options.kind + "'");
+  return options.kind == "ofb" ? VerifyOfb(robot, pts) : VerifyPsfb(robot, pts);
 }
 
 }  // namespace rlfj

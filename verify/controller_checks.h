@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/robot_model.h"
@@ -13,12 +15,14 @@ namespace rlfj {
 // One point of the closed loop: plant state, controller state, desired jet
 // (q_d^(0..5), the fifth only to move the jet along time) and packed gains.
 struct ClosedLoopPoint {
+  std::string kind = "psfb";  // the generated controller whose state x and gains these are
   std::vector<double> q, q_dot, q_m, q_m_dot, x;
   std::vector<double> jet;  // 6n: jet[k*n + i] = q_d,i^(k), k = 0..5
   std::vector<double> gains;
 };
 
 struct ControllerCheckOptions {
+  std::string kind = "psfb";  // the generated controller to check: psfb or ofb
   int points = 100;
   uint64_t seed = 20261214;
   // Where to check; by default `points` random points (random gains, states
@@ -35,10 +39,18 @@ struct ControllerCheckOptions {
 // u̇_m = η̇_m + u − k_f2 v01, so that a large u cannot hide a wrong term);
 // r̃̇ = A0 r̃ (49); plus Y_L θ_L (56), v̇02 (43) and the update laws (61), (73)
 // directly. Residuals are relative to the largest term of each identity.
+//
+// For ofb (Section 5, docs/ofb.md): Ẏ_dx, Ÿ_dx; q̇_md = Ω1 + Ω2 η (92); ẏ (22);
+// Φ̂̇_v (30); x̂̇1 = x̂2 − K_m η (the corrected observer 86–88); ẋ_2d = Ω3 + Ω4 η
+// (93); the closed-loop error dynamics η̇_L = −k_s η_L − k_n7 (Ω2 + 2K_m)(Ω2 +
+// 2K_m)ᵀ η_L + η_a + (Ω2 + K_m) η and η̇_a = −k_s η_a − η_L + Ω4 η − k_n8 Ω4 Ω4ᵀ
+// η_a; and the observer error x̃̇1 = x̃2 + K_m η, J x̃̇2 = −K_m x̃1 − B x̃2 with the
+// true plant.
 VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOptions& options = {});
 
-// Random closed-loop points as used by VerifyController.
-std::vector<ClosedLoopPoint> RandomClosedLoopPoints(const RobotModel& robot, int count, uint64_t seed);
+// Random closed-loop points as used by VerifyController, for controller `kind`.
+std::vector<ClosedLoopPoint> RandomClosedLoopPoints(const RobotModel& robot, int count, uint64_t seed,
+                                                    std::string_view kind = "psfb");
 
 }  // namespace rlfj
 

@@ -16,22 +16,22 @@ namespace {
 using Cplx = std::complex<double>;
 
 double Gain(const RobotModel& r, const std::vector<double>& g, const char* name, int k = 0) {
-  return g[PsfbInfo::Find(r.psfb.gain_blocks, name).offset + k];
+  return g[GeneratedControllerInfo::Find(r.psfb.gain_blocks, name).offset + k];
 }
 
 double MinGain(const RobotModel& r, const std::vector<double>& g, const char* name) {
-  const BlockInfo& b = PsfbInfo::Find(r.psfb.gain_blocks, name);
+  const BlockInfo& b = GeneratedControllerInfo::Find(r.psfb.gain_blocks, name);
   return *std::min_element(g.begin() + b.offset, g.begin() + b.offset + b.size());
 }
 
 // Ẋ = (q̇, q̈, q̇_m, q̈_m, ẋ) for X = (q, q̇, q_m, q̇_m, x).
 template <typename S>
-std::vector<S> Flow(const RobotModel& r, const std::vector<S>& X, const std::vector<S>& jet,
+std::vector<S> Flow(const RobotModel& r, const std::string& kind, const std::vector<S>& X, const std::vector<S>& jet,
                     const std::vector<S>& gains, int* status) {
   const int n = r.dof;
   auto part = [&](int from, int size) { return std::vector<S>(X.begin() + from, X.begin() + from + size); };
-  const ClosedLoopEval<S> ev =
-      ClosedLoop<S>(r)(part(0, n), part(n, n), part(2 * n, n), part(3 * n, n), part(4 * n, r.psfb.num_states), jet, gains);
+  const ClosedLoopEval<S> ev = ClosedLoop<S>(r, kind)(part(0, n), part(n, n), part(2 * n, n), part(3 * n, n),
+                                                      part(4 * n, r.Controller(kind).num_states), jet, gains);
   *status = ev.status;
   std::vector<S> Xdot;
   if (ev.status) return Xdot;
@@ -67,11 +67,13 @@ GainCondition EvaluateCondition79(const RobotModel& r, const std::vector<double>
   return c;
 }
 
-ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains, const std::vector<double>& q_d0) {
-  if (!r.psfb.available) throw std::invalid_argument("robot '" + r.name + "' has no generated PSFB controller");
+ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains, const std::vector<double>& q_d0,
+                          const std::string& kind) {
+  const GeneratedControllerInfo& info = r.Controller(kind);
   const int n = r.dof;
   if (static_cast<int>(q_d0.size()) != n) throw std::invalid_argument("RestPoint: q_d0 must have one entry per joint");
   ClosedLoopPoint pt;
+  pt.kind = kind;
   pt.gains = gains;
   pt.q = q_d0;
   pt.q_dot.assign(n, 0.0);
@@ -82,11 +84,18 @@ ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains,
   r.f.gravity(pt.q.data(), r.theta_true.data(), G.data());
   pt.q_m.resize(n);
   for (int i = 0; i < n; ++i) pt.q_m[i] = pt.q[i] + G[i] / r.K_m[i];
-  pt.x.resize(r.psfb.num_states);
-  r.psfb.f.initial_state(pt.jet.data(), pt.q.data(), pt.q_m.data(), gains.data(), pt.x.data());
+  pt.x.resize(info.num_states);
+  info.f.initial_state(pt.jet.data(), pt.q.data(), pt.q_m.data(), gains.data(), pt.x.data());
+  auto set = [&](const char* block, int i, double v) {
+    pt.x[GeneratedControllerInfo::Find(info.state_blocks, block).offset + i] = v;
+  };
+  if (kind == "ofb") {
+    // The observer at the plant's rest state: x̂1 = ϱ − K_m e = q_m (e = 0), x̂2 = 0.
+    for (int i = 0; i < n; ++i) set("rho", i, pt.q_m[i]);
+    return pt;
+  }
   // Steady state of the filters (43) with r1 = q_m and u = G(q).
   const double kf1 = Gain(r, gains, "k_f1"), kf2 = Gain(r, gains, "k_f2");
-  auto set = [&](const char* block, int i, double v) { pt.x[PsfbInfo::Find(r.psfb.state_blocks, block).offset + i] = v; };
   for (int i = 0; i < n; ++i) {
     const double eps21 = kf2 > 0 ? (pt.q_m[i] - pt.q[i]) / kf2 : 0;
     set("eps_01", i, pt.q_m[i]);
@@ -102,12 +111,12 @@ ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains,
 }
 
 Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at) {
-  const int n = r.dof, N = 4 * n + r.psfb.num_states;
+  const int n = r.dof, N = 4 * n + r.Controller(at.kind).num_states;
   std::vector<double> X;
   for (const auto* v : {&at.q, &at.q_dot, &at.q_m, &at.q_m_dot, &at.x}) X.insert(X.end(), v->begin(), v->end());
   const std::vector<double> jet(at.jet.begin(), at.jet.begin() + 5 * n);
   int status = 0;
-  const std::vector<double> f0 = Flow<double>(r, X, jet, at.gains, &status);
+  const std::vector<double> f0 = Flow<double>(r, at.kind, X, jet, at.gains, &status);
   if (status) throw std::runtime_error("linearisation point: tanh filter out of its domain");
   Linearisation lin;
   lin.size = N;
@@ -118,7 +127,7 @@ Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at
   for (int j = 0; j < N; ++j) {
     std::vector<Cplx> Xc(X.begin(), X.end());
     Xc[j] += Cplx(0, h);
-    const std::vector<Cplx> f = Flow<Cplx>(r, Xc, cjet, cg, &status);
+    const std::vector<Cplx> f = Flow<Cplx>(r, at.kind, Xc, cjet, cg, &status);
     for (int i = 0; i < N; ++i) A(i, j) = f[i].imag() / h;
   }
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
@@ -152,7 +161,8 @@ const char* DiscretisationName(Discretisation d) {
 
 SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopPoint& at, double sample_rate,
                                           Discretisation scheme) {
-  const int n = r.dof, ns = r.psfb.num_states, np = 4 * n;
+  const GeneratedControllerInfo& info = r.Controller(at.kind);
+  const int n = r.dof, ns = info.num_states, np = 4 * n;
   const double T = 1.0 / sample_rate, h = 1e-30;
   const std::vector<Cplx> jet(at.jet.begin(), at.jet.begin() + 5 * n), g(at.gains.begin(), at.gains.end());
   std::vector<double> Xp;
@@ -162,7 +172,7 @@ SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopP
                         std::vector<Cplx>& u, std::vector<Cplx>& xd) {
     u.assign(n, 0.0);
     xd.assign(ns, 0.0);
-    if (r.psfb.c.derivative(jet.data(), q.data(), qm.data(), x.data(), g.data(), u.data(), xd.data()))
+    if (info.c.derivative(jet.data(), q.data(), qm.data(), x.data(), g.data(), u.data(), xd.data()))
       throw std::runtime_error("sampled-data linearisation: tanh filter out of its domain");
   };
   Eigen::MatrixXd Uy(n, 2 * n), Ux(n, ns), Fy(ns, 2 * n), Fx(ns, ns);
@@ -249,20 +259,27 @@ SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopP
   return s;
 }
 
-std::string FormatGainReport(const RobotModel& r, const GainCondition& c, const Linearisation& lin,
+std::string FormatGainReport(const RobotModel& r, const GainCondition* condition, const Linearisation& lin,
                              const std::vector<SampledLinearisation>& sampled, double damping_threshold) {
-  std::string s = fmt::format("rlfj verify gains ({})\n\nSufficient condition (79), minima over the joints:\n", r.name);
-  s += "  left side  min{...}           = " + fmt::format("{:.6g}\n", c.lhs);
-  for (const auto& [name, v] : c.lhs_terms) s += fmt::format("      {:<28} {:.6g}\n", name, v);
-  s += "  right side >= sum 1/k_ni, i=2..6 = " + fmt::format("{:.6g}   (+ 1/(alpha2 k_n1), not known)\n", c.rhs_lower_bound);
-  for (const auto& [name, v] : c.rhs_terms) s += fmt::format("      {:<28} {:.6g}\n", name, v);
-  if (c.violated)
-    s += fmt::format("  VIOLATED: the right side exceeds the left by a factor of at least {:.3g}; Theorem 1 gives no "
-                     "guarantee for these gains.\n",
-                     c.rhs_lower_bound / c.lhs);
-  else
-    s += "  satisfied by the terms known (the 1/(alpha2 k_n1) term still has to fit).\n";
-
+  std::string s = fmt::format("rlfj verify gains ({})\n", r.name);
+  if (condition) {
+    const GainCondition& c = *condition;
+    s += "\nSufficient condition (79), minima over the joints:\n";
+    s += "  left side  min{...}           = " + fmt::format("{:.6g}\n", c.lhs);
+    for (const auto& [name, v] : c.lhs_terms) s += fmt::format("      {:<28} {:.6g}\n", name, v);
+    s += "  right side >= sum 1/k_ni, i=2..6 = " +
+         fmt::format("{:.6g}   (+ 1/(alpha2 k_n1), not known)\n", c.rhs_lower_bound);
+    for (const auto& [name, v] : c.rhs_terms) s += fmt::format("      {:<28} {:.6g}\n", name, v);
+    if (c.violated)
+      s += fmt::format("  VIOLATED: the right side exceeds the left by a factor of at least {:.3g}; Theorem 1 gives no "
+                       "guarantee for these gains.\n",
+                       c.rhs_lower_bound / c.lhs);
+    else
+      s += "  satisfied by the terms known (the 1/(alpha2 k_n1) term still has to fit).\n";
+  } else {
+    s += "\nSufficient condition (97) of the output-feedback controller needs zeta_1 of (26): see rlfj verify "
+         "lyapunov.\n";
+  }
   s += fmt::format("\nLinearised closed loop ({} states, Jacobian by complex step) at rest; |f(X0)| = {:.3g}{}\n",
                    lin.size, lin.equilibrium_residual,
                    lin.equilibrium_residual > 1e-9 ? " (NOT an equilibrium: modes describe the local vector field only)" : " (an equilibrium)");

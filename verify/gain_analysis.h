@@ -27,8 +27,10 @@ GainCondition EvaluateCondition79(const RobotModel& robot, const std::vector<dou
 // Closed-loop state (q, q̇, q_m, q̇_m, x) at rest at q_d0 with the desired
 // trajectory held there: q = q_d0, q_m = q + K_m⁻¹ G(q) (static deflection),
 // velocities zero, the controller's initial state with its filters at their
-// steady state. An equilibrium when the controller's torque there is G(q).
-ClosedLoopPoint RestPoint(const RobotModel& robot, const std::vector<double>& gains, const std::vector<double>& q_d0);
+// steady state (psfb) or its observer at the plant's state (ofb). An
+// equilibrium when the controller's torque there is G(q).
+ClosedLoopPoint RestPoint(const RobotModel& robot, const std::vector<double>& gains, const std::vector<double>& q_d0,
+                          const std::string& kind = "psfb");
 
 // Eigenvalues of the Jacobian of the closed-loop vector field (plant +
 // generated controller, true parameters) at `at`, by complex step: exact to
@@ -71,8 +73,9 @@ struct SampledLinearisation {
 SampledLinearisation LineariseSampledData(const RobotModel& robot, const ClosedLoopPoint& at, double sample_rate,
                                           Discretisation scheme);
 
-// Human-readable report of both, naming unstable and poorly damped modes.
-std::string FormatGainReport(const RobotModel& robot, const GainCondition& c, const Linearisation& lin,
+// Human-readable report of the three, naming unstable and poorly damped
+// modes; `c` is (79) for the PSFB, null for the OFB (whose (97) needs a run).
+std::string FormatGainReport(const RobotModel& robot, const GainCondition* c, const Linearisation& lin,
                              const std::vector<SampledLinearisation>& sampled = {}, double damping_threshold = 0.05);
 
 }  // namespace rlfj

@@ -5,7 +5,7 @@
 #include <fmt/core.h>
 #include <stdexcept>
 
-#include "runtime/psfb_controller.h"
+#include "runtime/generated_controller.h"
 #include "runtime/scenario.h"
 #include "runtime/simulator.h"
 
@@ -120,7 +120,8 @@ TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const 
   TuningResult r;
   auto radius = [&](const PsfbGainMap& g) -> double {
     try {
-      return LineariseSampledData(robot, RestPoint(robot, PackPsfbGains(robot, g), q_d0), o.sample_rate, o.scheme)
+      return LineariseSampledData(robot, RestPoint(robot, PackGains(robot, o.kind, g), q_d0, o.kind), o.sample_rate,
+                                  o.scheme)
           .spectral_radius;
     } catch (const std::runtime_error&) {
       return INFINITY;  // the filter left its domain: not a candidate
@@ -130,7 +131,7 @@ TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const 
       radius, [&](double best) { return o.target_radius > 0 && best < o.target_radius; }, &r.evaluations,
       &r.start_radius);
   r.gains = CompassSearch::Rounded(search.Gains(z));
-  const ClosedLoopPoint rest = RestPoint(robot, PackPsfbGains(robot, r.gains), q_d0);
+  const ClosedLoopPoint rest = RestPoint(robot, PackGains(robot, o.kind, r.gains), q_d0, o.kind);
   r.continuous = LineariseClosedLoop(robot, rest);
   r.sampled = LineariseSampledData(robot, rest, o.sample_rate, o.scheme);
   r.radius = r.sampled.spectral_radius;
@@ -149,7 +150,8 @@ AlongResult TuneGainsAlong(const std::string& path, const PsfbGainMap& start, do
     const std::vector<double> packed = PackPsfbGains(robot, g);
     const ClosedLoopPoint rest = RestPoint(robot, packed, std::vector<double>(robot.dof, 0.0));
     if (!LineariseSampledData(robot, rest, rate, o.scheme).stable()) return INFINITY;
-    const PsfbController controller(robot, s.controller_name == "emk" ? EmkGains(robot, packed) : packed);
+    const GeneratedController controller(robot, "psfb", s.controller_name == "emk" ? EmkGains(robot, packed) : packed,
+                                         s.controller_name);
     ErrorObserver obs(robot.dof, sim.t0 + 0.75 * horizon);
     const SimulationResult res = Simulate(Plant(robot, s.plant), controller, *s.trajectory, s.initial, sim, &obs);
     return res.ok ? obs.max_e() : 1000 + (sim.t_final - res.t_reached);

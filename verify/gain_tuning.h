@@ -23,6 +23,7 @@ namespace rlfj {
 //               no improvement.
 // The search stops early once the radius is below `target_radius`.
 struct TuningOptions {
+  std::string kind = "psfb";  // the generated controller: psfb or ofb (then use kOfbTunedBlocks)
   double sample_rate = 2500;
   Discretisation scheme = Discretisation::kForwardEuler;
   std::vector<std::string> blocks = {"k",    "Psi",  "k_L",  "k_m",  "alpha1", "alpha2", "alpha3", "k_f1",
@@ -31,6 +32,11 @@ struct TuningOptions {
   double target_radius = 0;  // 0: run until the step is below ×1.01
   int max_evaluations = 4000;
 };
+
+// The non-adaptive gains of the output-feedback controller (J, B, K_m are
+// the plant's known parameters, not gains to tune).
+inline const std::vector<std::string> kOfbTunedBlocks = {"k",      "Psi", "alpha1", "alpha2",
+                                                         "alpha3", "k_s", "k_n7",   "k_n8"};
 
 struct TuningResult {
   PsfbGainMap gains;

@@ -4,7 +4,7 @@
 #include <complex>
 #include <stdexcept>
 
-#include "runtime/psfb_controller.h"
+#include "runtime/generated_controller.h"
 #include "runtime/scenario.h"
 #include "runtime/simulator.h"
 
@@ -29,10 +29,13 @@ class Collector : public SimulationObserver {
 
 }  // namespace
 
-std::vector<ClosedLoopPoint> PointsAlongScenario(const std::string& path, int count) {
+std::vector<ClosedLoopPoint> PointsAlongScenario(const std::string& path, int count, std::string* kind) {
   Scenario s = LoadScenario(path);
-  const auto* psfb = dynamic_cast<const PsfbController*>(s.controller.get());
-  if (!psfb) throw std::runtime_error(path + ": --along needs a psfb or emk controller, not '" + s.controller_name + "'");
+  const auto* generated = dynamic_cast<const GeneratedController*>(s.controller.get());
+  if (!generated)
+    throw std::runtime_error(path + ": --along needs a generated controller (psfb, emk, ofb), not '" +
+                             s.controller_name + "'");
+  if (kind) *kind = generated->info().kind;
   if (!s.overridden.empty())
     throw std::runtime_error(path + ": --along needs the description's plant (the scenario overrides " +
                              s.overridden.front() + ")");
@@ -49,7 +52,8 @@ std::vector<ClosedLoopPoint> PointsAlongScenario(const std::string& path, int co
   for (int k = 0; k < m; ++k) {
     const std::vector<double>& row = rows[static_cast<size_t>(k) * (rows.size() - 1) / std::max(1, m - 1)];
     ClosedLoopPoint p;
-    p.gains = psfb->gains();
+    p.kind = generated->info().kind;
+    p.gains = generated->gains();
     for (int i = 0; i < n; ++i) {
       const std::string j = std::to_string(i + 1);
       p.q.push_back(row[log.Column("q" + j)]);
@@ -57,7 +61,7 @@ std::vector<ClosedLoopPoint> PointsAlongScenario(const std::string& path, int co
       p.q_m.push_back(row[log.Column("q_m" + j)]);
       p.q_m_dot.push_back(row[log.Column("q_mdot" + j)]);
     }
-    for (const auto& name : r.psfb.state_names) p.x.push_back(row[log.Column(name)]);
+    for (const auto& name : generated->info().state_names) p.x.push_back(row[log.Column(name)]);
     const double t = row[log.Column("t")], h = 1e-30;
     const TrajectoryJet<double> jet = s.trajectory->At(t);
     TrajectoryJet<std::complex<double>> cjet;

@@ -9,7 +9,7 @@
 #define RLFJ_GENERATED_NOINLINE __attribute__((noinline))
 #endif
 
-namespace rlfj::generated::imi2 {
+namespace rlfj::generated::imi2::psfb {
 
 // qd_jet[k*n + i] = d^k q_d,i/dt^k (k = 0..4); q, q_m measured; x the
 // controller state; gains the runtime gains. Layouts in meta.json.
@@ -637,4 +637,4 @@ RLFJ_GENERATED_NOINLINE void initial_state(const Scalar* qd_jet, const Scalar* q
   x0[39] = gains[63];
 }
 
-}  // namespace rlfj::generated::imi2
+}  // namespace rlfj::generated::imi2::psfb

@@ -9,7 +9,7 @@
 #define RLFJ_GENERATED_NOINLINE __attribute__((noinline))
 #endif
 
-namespace rlfj::generated::spong1 {
+namespace rlfj::generated::spong1::psfb {
 
 // qd_jet[k*n + i] = d^k q_d,i/dt^k (k = 0..4); q, q_m measured; x the
 // controller state; gains the runtime gains. Layouts in meta.json.
@@ -288,4 +288,4 @@ RLFJ_GENERATED_NOINLINE void initial_state(const Scalar* qd_jet, const Scalar* q
   x0[17] = gains[33];
 }
 
-}  // namespace rlfj::generated::spong1
+}  // namespace rlfj::generated::spong1::psfb

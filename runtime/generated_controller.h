@@ -1,7 +1,8 @@
-#ifndef RLFJ_RUNTIME_PSFB_CONTROLLER_H_
-#define RLFJ_RUNTIME_PSFB_CONTROLLER_H_
+#ifndef RLFJ_RUNTIME_GENERATED_CONTROLLER_H_
+#define RLFJ_RUNTIME_GENERATED_CONTROLLER_H_
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/controller.h"
@@ -9,17 +10,20 @@
 
 namespace rlfj {
 
-// The generated adaptive PSFB controller of a robot (generated/<robot>/psfb.hpp)
-// as an rlfj::Controller, with packed gains (see psfb_gains.h). Also serves the
-// emk variant, which is the same controller with EmkGains().
-class PsfbController : public Controller {
+// One of a robot's generated controllers (generated/<robot>/psfb.hpp or
+// ofb.hpp, by `kind`) as an rlfj::Controller, with packed gains (see
+// psfb_gains.h). Also serves the emk variant, which is psfb with EmkGains().
+class GeneratedController : public Controller {
  public:
-  PsfbController(const RobotModel& robot, std::vector<double> gains, std::string name = "psfb");
+  // Throws std::invalid_argument when the robot has no such controller or
+  // `gains` has the wrong size. `name` defaults to `kind`.
+  GeneratedController(const RobotModel& robot, std::string_view kind, std::vector<double> gains,
+                      std::string name = "");
 
   std::string name() const override { return name_; }
   int dof() const override { return robot_.dof; }
-  int num_states() const override { return robot_.psfb.num_states; }
-  std::vector<std::string> state_names() const override { return robot_.psfb.state_names; }
+  int num_states() const override { return info_.num_states; }
+  std::vector<std::string> state_names() const override { return info_.state_names; }
   void InitialState(double t0, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
                     double* x) const override;
   ControllerStatus Evaluate(double t, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
@@ -28,14 +32,16 @@ class PsfbController : public Controller {
                             const std::complex<double>* q_m, const std::complex<double>* x, std::complex<double>* u,
                             std::complex<double>* x_dot) const override;
 
-  // Every named intermediate (layout robot.psfb.intermediate_blocks).
+  // Every named intermediate (layout info().intermediate_blocks).
   ControllerStatus Intermediates(const TrajectoryJet<double>& qd, const double* q, const double* q_m,
                                  const double* x, double* out) const;
 
+  const GeneratedControllerInfo& info() const { return info_; }
   const std::vector<double>& gains() const { return gains_; }
 
  private:
   const RobotModel& robot_;
+  const GeneratedControllerInfo& info_;
   std::vector<double> gains_;
   std::vector<std::complex<double>> cgains_;
   std::string name_;
@@ -49,9 +55,9 @@ std::vector<Scalar> FlattenJet(const TrajectoryJet<Scalar>& jet) {
   return flat;
 }
 
-// The status of a generated PSFB call: 0, or i+1 when y_i left (−1, 1).
-ControllerStatus PsfbStatus(int code, const char* what);
+// The status of a generated controller call: 0, or i+1 when y_i left (−1, 1).
+ControllerStatus GeneratedControllerStatus(int code, const char* what);
 
 }  // namespace rlfj
 
-#endif  // RLFJ_RUNTIME_PSFB_CONTROLLER_H_
+#endif  // RLFJ_RUNTIME_GENERATED_CONTROLLER_H_

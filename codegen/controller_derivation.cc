@@ -1,0 +1,120 @@
+#include "codegen/controller_derivation.h"
+
+#include <set>
+#include <stdexcept>
+
+namespace rlfj {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+
+std::vector<symbol> ControllerDerivation::StateSymbols() const {
+  std::vector<symbol> v;
+  for (const auto& b : states) v.insert(v.end(), b.symbols.begin(), b.symbols.end());
+  return v;
+}
+
+std::vector<symbol> ControllerDerivation::GainSymbols() const {
+  std::vector<symbol> v;
+  for (const auto& b : gains) v.insert(v.end(), b.symbols.begin(), b.symbols.end());
+  return v;
+}
+
+std::vector<symbol> NumberedSymbols(const std::string& prefix, int count) {
+  std::vector<symbol> v;
+  for (int i = 1; i <= count; ++i) v.emplace_back(prefix + std::to_string(i));
+  return v;
+}
+
+Block InputBlock(std::string name, std::vector<symbol> syms, std::string doc, int rows) {
+  Block b;
+  b.name = std::move(name);
+  b.rows = rows < 0 ? static_cast<int>(syms.size()) : rows;
+  b.cols = static_cast<int>(syms.size()) / b.rows;
+  b.symbols = std::move(syms);
+  b.doc = std::move(doc);
+  return b;
+}
+
+Block OutputBlock(std::string name, int rows, int cols, std::vector<ex> values, std::string doc) {
+  Block b;
+  b.name = std::move(name);
+  b.rows = rows;
+  b.cols = cols;
+  b.values = std::move(values);
+  b.doc = std::move(doc);
+  return b;
+}
+
+std::vector<ex> OuterTimes(Dag& dag, int n, const std::vector<ex>& Om, const std::vector<ex>& v) {
+  std::vector<ex> t(n), r(n);
+  for (int j = 0; j < n; ++j) {
+    ex s = 0;
+    for (int i = 0; i < n; ++i) s += Om[i * n + j] * v[i];
+    t[j] = dag.Add(s);
+  }
+  for (int i = 0; i < n; ++i) {
+    ex s = 0;
+    for (int j = 0; j < n; ++j) s += Om[i * n + j] * t[j];
+    r[i] = dag.Add(s);
+  }
+  return r;
+}
+
+void RequireAffine(const GiNaC::exmap& seeds, const std::vector<symbol>& directions) {
+  for (const auto& [sym, value] : seeds)
+    for (const auto& a : directions) {
+      if (!value.has(a)) continue;
+      for (const auto& b : directions)
+        if (!value.diff(a).diff(b).expand().is_zero())
+          throw std::runtime_error("the derivative of '" + ToString(sym) + "' is not affine in '" + ToString(a) +
+                                   "', '" + ToString(b) + "'");
+    }
+}
+
+GiNaC::exmap DriftSeeds(const GiNaC::exmap& seeds, const std::vector<symbol>& directions) {
+  GiNaC::exmap zero;
+  for (const auto& a : directions) zero[a] = 0;
+  GiNaC::exmap drift;
+  for (const auto& [sym, value] : seeds) drift[sym] = value.subs(zero);
+  return drift;
+}
+
+Dag::Direction DirectionAlong(const GiNaC::exmap& seeds, const symbol& a) {
+  GiNaC::exmap s;
+  for (const auto& [sym, value] : seeds)
+    if (value.has(a)) s[sym] = value.diff(a);
+  return Dag::Direction(s);
+}
+
+void Implementability::Allow(const std::vector<symbol>& syms) {
+  for (const auto& s : syms) allowed_[s] = true;
+}
+
+void Implementability::Forbid(const std::vector<symbol>& syms, const std::string& reason) {
+  for (const auto& s : syms) {
+    allowed_.erase(s);
+    why_[s] = reason;
+  }
+}
+
+void Implementability::Require(const std::string& term, const std::vector<ex>& values) const {
+  for (size_t k = 0; k < values.size(); ++k) {
+    // Inputs of the term: the non-node symbols reachable through the DAG.
+    std::set<ex, GiNaC::ex_is_less> inputs;
+    for (size_t i : dag_.Reachable({values[k]}))
+      for (const auto& s : dag_.SymbolsOf(dag_.Definition(i)))
+        if (!dag_.IsNode(s)) inputs.insert(s);
+    for (const auto& s : dag_.SymbolsOf(values[k]))
+      if (!dag_.IsNode(s)) inputs.insert(s);
+    for (const auto& s : inputs) {
+      if (allowed_.count(s)) continue;
+      const auto it = why_.find(s);
+      const std::string reason = it != why_.end() ? it->second : "not a runtime input of the controller";
+      throw std::runtime_error("controller term '" + term + "' (entry " + std::to_string(k) +
+                               ") is not implementable: it depends on '" + ToString(s) + "', " + reason);
+    }
+  }
+}
+
+}  // namespace rlfj

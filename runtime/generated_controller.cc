@@ -1,0 +1,52 @@
+#include "runtime/generated_controller.h"
+
+#include <stdexcept>
+
+namespace rlfj {
+
+ControllerStatus GeneratedControllerStatus(int code, const char* what) {
+  if (code == 0) return {};
+  return {false, std::string(what) + ": tanh-filter output y_" + std::to_string(code) +
+                     " = Tanh(e_f) has left (-1, 1); the filter of eq. (34) has no solution beyond this point"};
+}
+
+GeneratedController::GeneratedController(const RobotModel& robot, std::string_view kind, std::vector<double> gains,
+                                         std::string name)
+    : robot_(robot),
+      info_(robot.Controller(kind)),
+      gains_(std::move(gains)),
+      name_(name.empty() ? std::string(kind) : std::move(name)) {
+  if (static_cast<int>(gains_.size()) != info_.num_gains)
+    throw std::invalid_argument(std::string(kind) + " gains: expected " + std::to_string(info_.num_gains) +
+                                " values, got " + std::to_string(gains_.size()));
+  cgains_.assign(gains_.begin(), gains_.end());
+}
+
+void GeneratedController::InitialState(double, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
+                                       double* x) const {
+  const std::vector<double> jet = FlattenJet(qd);
+  info_.f.initial_state(jet.data(), q, q_m, gains_.data(), x);
+}
+
+ControllerStatus GeneratedController::Evaluate(double, const TrajectoryJet<double>& qd, const double* q,
+                                               const double* q_m, const double* x, double* u, double* x_dot) const {
+  const std::vector<double> jet = FlattenJet(qd);
+  return GeneratedControllerStatus(info_.f.derivative(jet.data(), q, q_m, x, gains_.data(), u, x_dot), name_.c_str());
+}
+
+ControllerStatus GeneratedController::Evaluate(double, const TrajectoryJet<std::complex<double>>& qd,
+                                               const std::complex<double>* q, const std::complex<double>* q_m,
+                                               const std::complex<double>* x, std::complex<double>* u,
+                                               std::complex<double>* x_dot) const {
+  const std::vector<std::complex<double>> jet = FlattenJet(qd);
+  return GeneratedControllerStatus(info_.c.derivative(jet.data(), q, q_m, x, cgains_.data(), u, x_dot),
+                                   name_.c_str());
+}
+
+ControllerStatus GeneratedController::Intermediates(const TrajectoryJet<double>& qd, const double* q,
+                                                    const double* q_m, const double* x, double* out) const {
+  const std::vector<double> jet = FlattenJet(qd);
+  return GeneratedControllerStatus(info_.f.intermediates(jet.data(), q, q_m, x, gains_.data(), out), name_.c_str());
+}
+
+}  // namespace rlfj

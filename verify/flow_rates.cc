@@ -1,0 +1,90 @@
+#include "verify/flow_rates.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rlfj {
+namespace {
+
+using Cplx = std::complex<double>;
+constexpr double kComplexStep = 1e-30;
+
+FlowState Shifted(const ClosedLoopPoint& pt, const ClosedLoopEval<double>& ev, Cplx h) {
+  const size_t n = pt.q.size();
+  FlowState s;
+  s.q.resize(n);
+  s.q_dot.resize(n);
+  s.q_m.resize(n);
+  s.q_m_dot.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    s.q[i] = pt.q[i] + h * pt.q_dot[i];
+    s.q_dot[i] = pt.q_dot[i] + h * ev.q_ddot[i];
+    s.q_m[i] = pt.q_m[i] + h * pt.q_m_dot[i];
+    s.q_m_dot[i] = pt.q_m_dot[i] + h * ev.q_m_ddot[i];
+  }
+  s.x.resize(pt.x.size());
+  for (size_t k = 0; k < pt.x.size(); ++k) s.x[k] = pt.x[k] + h * ev.x_dot[k];
+  s.jet.resize(5 * n);
+  for (size_t k = 0; k < 5 * n; ++k) s.jet[k] = pt.jet[k] + h * pt.jet[k + n];
+  s.gains.assign(pt.gains.begin(), pt.gains.end());
+  return s;
+}
+
+}  // namespace
+
+double Rel(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double terms) {
+  const double scale = std::max({a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), terms});
+  const double diff = (a - b).cwiseAbs().maxCoeff();
+  return scale == 0 ? diff : diff / scale;
+}
+
+std::vector<double> RatesAlongFlow(const ClosedLoop<Cplx>& loop, const ClosedLoopPoint& pt,
+                                   const ClosedLoopEval<double>& ev, double h, const FlowSignals& signals) {
+  auto values = [&](const FlowState& s) {
+    const ClosedLoopEval<Cplx> c = loop(s.q, s.q_dot, s.q_m, s.q_m_dot, s.x, s.jet, s.gains);
+    std::vector<Cplx> v = c.inter;
+    if (signals) {
+      const std::vector<Cplx> extra = signals(s, c);
+      v.insert(v.end(), extra.begin(), extra.end());
+    }
+    return v;
+  };
+  if (h == 0) {
+    const std::vector<Cplx> v = values(Shifted(pt, ev, Cplx(0, kComplexStep)));
+    std::vector<double> d(v.size());
+    for (size_t k = 0; k < v.size(); ++k) d[k] = v[k].imag() / kComplexStep;
+    return d;
+  }
+  const double weights[4] = {1.0 / 12, -8.0 / 12, 8.0 / 12, -1.0 / 12}, steps[4] = {-2, -1, 1, 2};
+  std::vector<double> d;
+  for (int j = 0; j < 4; ++j) {
+    const std::vector<Cplx> v = values(Shifted(pt, ev, Cplx(steps[j] * h, 0)));
+    d.resize(v.size(), 0.0);
+    for (size_t k = 0; k < v.size(); ++k) d[k] += weights[j] * v[k].real() / h;
+  }
+  return d;
+}
+
+void CheckIdentitiesAtPoint(
+    const ClosedLoop<Cplx>& loop, const ClosedLoopPoint& pt, const ClosedLoopEval<double>& ev,
+    const FlowSignals& signals, int count,
+    const std::function<std::vector<IdentityResidual>(const std::vector<double>& rates, bool complex_step)>& identities,
+    std::vector<std::vector<double>>& cs, std::vector<std::vector<double>>& fd) {
+  cs.resize(count);
+  fd.resize(count);
+  std::vector<double> best_fd(count, INFINITY);
+  for (double step : {0.0, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5}) {
+    const bool complex_step = step == 0;
+    const std::vector<IdentityResidual> ids = identities(RatesAlongFlow(loop, pt, ev, step, signals), complex_step);
+    for (int k = 0; k < count; ++k) {
+      const double r = Rel(ids[k].lhs, ids[k].rhs, ids[k].terms);
+      if (complex_step)
+        cs[k].push_back(r);
+      else
+        best_fd[k] = std::min(best_fd[k], r);
+    }
+  }
+  for (int k = 0; k < count; ++k) fd[k].push_back(best_fd[k]);
+}
+
+}  // namespace rlfj

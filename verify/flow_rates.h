@@ -1,0 +1,54 @@
+#ifndef RLFJ_VERIFY_FLOW_RATES_H_
+#define RLFJ_VERIFY_FLOW_RATES_H_
+
+#include <Eigen/Dense>
+#include <complex>
+#include <functional>
+#include <vector>
+
+#include "verify/closed_loop.h"
+#include "verify/controller_checks.h"
+
+namespace rlfj {
+
+// A closed-loop point moved along the flow by a (complex or real) time step.
+struct FlowState {
+  std::vector<std::complex<double>> q, q_dot, q_m, q_m_dot, x, jet, gains;
+};
+
+// Signals whose time derivatives a check needs besides the intermediates
+// (e.g. r̃ of eq. 46, or a Lyapunov function), from the moved state and the
+// closed loop evaluated there.
+using FlowSignals =
+    std::function<std::vector<std::complex<double>>(const FlowState&, const ClosedLoopEval<std::complex<double>>&)>;
+
+// d/dt of the controller's intermediates followed by `signals`, along the
+// closed-loop vector field at `pt` (`ev` is the closed loop there): by complex
+// step when h == 0, else by a fourth-order central difference with time step h.
+std::vector<double> RatesAlongFlow(const ClosedLoop<std::complex<double>>& loop, const ClosedLoopPoint& pt,
+                                   const ClosedLoopEval<double>& ev, double h, const FlowSignals& signals = {});
+
+// One identity lhs = rhs at one point; `terms` is the largest summand (see Rel).
+struct IdentityResidual {
+  Eigen::VectorXd lhs, rhs;
+  double terms = 0;
+};
+
+// Residual relative to the largest of both sides and of `terms`: where big
+// terms cancel (J⁻¹u in r̃̇, say), rounding is relative to them, not to their
+// small difference.
+double Rel(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double terms = 0);
+
+// Checks `count` identities at `pt`: `identities(rates, complex_step)` builds
+// them from RatesAlongFlow's output. Appends the complex-step residual of
+// identity k to cs[k] and the best 4th-order FD residual over time steps
+// 1e-2 ... 1e-5 s (which separates truncation from rounding) to fd[k].
+void CheckIdentitiesAtPoint(
+    const ClosedLoop<std::complex<double>>& loop, const ClosedLoopPoint& pt, const ClosedLoopEval<double>& ev,
+    const FlowSignals& signals, int count,
+    const std::function<std::vector<IdentityResidual>(const std::vector<double>& rates, bool complex_step)>& identities,
+    std::vector<std::vector<double>>& cs, std::vector<std::vector<double>>& fd);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_VERIFY_FLOW_RATES_H_
