@@ -9,6 +9,7 @@
 #include "verify/controller_checks.h"
 #include "verify/gain_analysis.h"
 #include "verify/model_checks.h"
+#include "verify/ofb_lyapunov.h"
 #include "verify/trajectory_points.h"
 
 namespace rlfj::cli {
@@ -17,7 +18,8 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
     std::string robot;
     ModelCheckOptions model;
     ControllerCheckOptions controller;
-    std::string gains_file, along;
+    std::string gains_file, along, lyapunov_file;
+    int lyapunov_points = 200;
     std::vector<double> q_d0, rates;
   };
   auto o = std::make_shared<Options>();
@@ -45,8 +47,21 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
   gains->add_option("--at", o->q_d0, "desired position to rest at (default: zeros)");
   gains->add_option("--rate", o->rates, "sample rates for the sampled-data check, Hz (default 2500)");
 
-  return [o, verify, model, controller, gains]() -> int {
+  auto* lyapunov = verify->add_subcommand(
+      "lyapunov", "the OFB's Lyapunov function V5 (94) along a scenario's run: identity, condition (97), decrease");
+  lyapunov->add_option("scenario", o->lyapunov_file, "scenario with an ofb controller")->required();
+  lyapunov->add_option("--points", o->lyapunov_points, "states along the run")->check(CLI::PositiveNumber);
+
+  return [o, verify, model, controller, gains, lyapunov]() -> int {
     if (!*verify) return -1;
+    if (*lyapunov) {
+      std::string kind;
+      const std::vector<ClosedLoopPoint> pts = PointsAlongScenario(o->lyapunov_file, o->lyapunov_points, &kind);
+      if (kind != "ofb") throw std::runtime_error(o->lyapunov_file + ": verify lyapunov needs an ofb controller");
+      const LyapunovCheck check = CheckOfbLyapunov(*ReadScenarioGains(o->lyapunov_file).robot, pts, true);
+      std::cout << FormatLyapunovCheck(check);
+      return check.report.passed() ? 0 : 1;
+    }
     if (*gains) {
       const ScenarioGains sg = ReadScenarioGains(o->gains_file);
       const RobotModel* robot = sg.robot;

@@ -65,6 +65,29 @@ std::vector<double> RatesAlongFlow(const ClosedLoop<Cplx>& loop, const ClosedLoo
   return d;
 }
 
+std::vector<double> RateScales(const ClosedLoop<Cplx>& loop, const ClosedLoopPoint& pt, const ClosedLoopEval<double>& ev,
+                               const FlowSignals& signals) {
+  const FlowState moved = Shifted(pt, ev, Cplx(0, kComplexStep)), here = Shifted(pt, ev, 0);
+  const std::vector<std::vector<Cplx> FlowState::*> parts = {&FlowState::q, &FlowState::q_dot, &FlowState::q_m,
+                                                            &FlowState::q_m_dot, &FlowState::x};
+  std::vector<double> scale;
+  auto add = [&](const FlowState& s) {
+    const std::vector<Cplx> v = signals(s, loop(s.q, s.q_dot, s.q_m, s.q_m_dot, s.x, s.jet, s.gains));
+    scale.resize(v.size(), 0.0);
+    for (size_t k = 0; k < v.size(); ++k) scale[k] += std::abs(v[k].imag() / kComplexStep);
+  };
+  for (auto part : parts)
+    for (size_t j = 0; j < (here.*part).size(); ++j) {
+      FlowState s = here;
+      (s.*part)[j] = (moved.*part)[j];
+      add(s);
+    }
+  FlowState s = here;
+  s.jet = moved.jet;
+  add(s);
+  return scale;
+}
+
 void CheckIdentitiesAtPoint(
     const ClosedLoop<Cplx>& loop, const ClosedLoopPoint& pt, const ClosedLoopEval<double>& ev,
     const FlowSignals& signals, int count,

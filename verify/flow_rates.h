@@ -28,6 +28,13 @@ using FlowSignals =
 std::vector<double> RatesAlongFlow(const ClosedLoop<std::complex<double>>& loop, const ClosedLoopPoint& pt,
                                    const ClosedLoopEval<double>& ev, double h, const FlowSignals& signals = {});
 
+// For each of `signals`, Σ_j |∂s/∂X_j · Ẋ_j| over the closed-loop state
+// components X_j (q, q̇, q_m, q̇_m, x one by one, the desired jet as one): the
+// scale against which the rounding of d/dt s along the flow is to be judged
+// when the terms of that sum are far larger than their sum (stiff gains).
+std::vector<double> RateScales(const ClosedLoop<std::complex<double>>& loop, const ClosedLoopPoint& pt,
+                               const ClosedLoopEval<double>& ev, const FlowSignals& signals);
+
 // One identity lhs = rhs at one point; `terms` is the largest summand (see Rel).
 struct IdentityResidual {
   Eigen::VectorXd lhs, rhs;

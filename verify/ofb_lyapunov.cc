@@ -1,0 +1,260 @@
+#include "verify/ofb_lyapunov.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <fmt/core.h>
+#include <stdexcept>
+
+#include "runtime/psfb_gains.h"
+#include "verify/closed_loop.h"
+#include "verify/flow_rates.h"
+
+namespace rlfj {
+namespace {
+
+using Cplx = std::complex<double>;
+
+// Index helpers over the ofb layouts.
+struct Layout {
+  const GeneratedControllerInfo& info;
+  const BlockInfo& I(const char* name) const { return GeneratedControllerInfo::Find(info.intermediate_blocks, name); }
+  const BlockInfo& G(const char* name) const { return GeneratedControllerInfo::Find(info.gain_blocks, name); }
+  const BlockInfo& S(const char* name) const { return GeneratedControllerInfo::Find(info.state_blocks, name); }
+};
+
+// V5 (94) from the (moved) closed-loop state and the controller's intermediates there.
+template <typename S>
+S V5(const RobotModel& r, const Layout& L, const std::vector<S>& q, const std::vector<S>& q_dot,
+     const std::vector<S>& q_m, const std::vector<S>& q_m_dot, const std::vector<S>& x, const std::vector<S>& jet,
+     const std::vector<S>& gains, const std::vector<S>& inter, const std::vector<double>& Phi_true) {
+  using std::cosh, std::log, std::tanh;
+  const int n = r.dof;
+  auto g = [&](const char* name, int k = 0) { return gains[L.G(name).offset + k]; };
+  auto at = [&](const char* name, int k) { return inter[L.I(name).offset + k]; };
+  std::vector<S> eta(n), theta(r.theta_true.begin(), r.theta_true.end()), M(n * n);
+  S V = 0;
+  for (int i = 0; i < n; ++i) {
+    const S e = jet[i] - q[i], y = at("y", i);
+    eta[i] = jet[n + i] - q_dot[i] + g("alpha1") * tanh(e) + g("alpha2") * y;  // (21)
+    // ln cosh(e_f) = −½ ln(1 − y²) with y = Tanh(e_f).
+    V += g("Psi", i) * g("K_m", i) * (log(cosh(e)) - 0.5 * log(1.0 - y * y));
+    const S x1t = q_m[i] - at("x1_hat", i), x2t = q_m_dot[i] - x[L.S("x2_hat").offset + i];
+    V += 0.5 * x1t * x1t + 0.5 * g("J", i) / g("K_m", i) * x2t * x2t;
+    V += 0.5 * at("eta_a", i) * at("eta_a", i) + 0.5 * at("eta_L", i) * at("eta_L", i);
+  }
+  if constexpr (std::is_same_v<S, double>)
+    r.f.mass_matrix(q.data(), theta.data(), M.data());
+  else
+    r.c.mass_matrix(q.data(), theta.data(), M.data());
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) V += 0.5 * eta[i] * M[i * n + j] * eta[j];
+  const BlockInfo& Phi = L.I("Phi_v_hat");
+  const int p = Phi.size() / n;
+  for (int c = 0; c < Phi.size(); ++c) {
+    const S gamma = g("Gamma", c);
+    if (gamma == S(0)) continue;  // not adapted: Φ̃_c constant, no term (see the identity)
+    const S tilde = Phi_true[c] - inter[Phi.offset + c];
+    V += 0.5 * g("K_m", c / p) / gamma * tilde * tilde;
+  }
+  return V;
+}
+
+}  // namespace
+
+ClosedLoopPoint WithGains(const RobotModel& robot, const ClosedLoopPoint& pt, const std::vector<double>& gains) {
+  if (pt.kind != "ofb") throw std::invalid_argument("WithGains: an ofb point is needed, not " + pt.kind);
+  const Layout L{robot.ofb};
+  ClosedLoopPoint out = pt;
+  out.gains = gains;
+  const BlockInfo &k = L.G("k"), &p = L.S("p");
+  for (int i = 0; i < robot.dof; ++i) {
+    const double e = pt.jet[i] - pt.q[i];
+    out.x[p.offset + i] += (gains[k.offset + i] - pt.gains[k.offset + i]) * e;
+  }
+  return out;
+}
+
+LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<ClosedLoopPoint>& points, bool ordered,
+                               bool identity_check) {
+  const GeneratedControllerInfo& info = robot.Controller("ofb");
+  const Layout L{info};
+  const int n = robot.dof;
+  const std::vector<double> Phi_true = TruePsfbParameters(robot).Phi_v;
+  ClosedLoop<double> loop(robot, "ofb");
+  ClosedLoop<Cplx> cloop(robot, "ofb");
+  LyapunovCheck out;
+  std::vector<double> identity;
+  Condition97& c = out.condition;
+  c.zeta1 = 0;
+  c.m1 = INFINITY;
+  for (const ClosedLoopPoint& pt : points) {
+    if (pt.kind != "ofb") throw std::invalid_argument("CheckOfbLyapunov: points of controller '" + pt.kind + "'");
+    const std::vector<double> jet(pt.jet.begin(), pt.jet.begin() + 5 * n);
+    const ClosedLoopEval<double> ev = loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, jet, pt.gains);
+    if (ev.status) throw std::runtime_error("Lyapunov check: tanh filter out of its domain at a point");
+    // The terms from the complex-arithmetic evaluation the complex step
+    // differentiates: with stiff gains one ulp of difference between a real
+    // and a complex tanh, times k_n7 (Ω2 + 2K_m)², is not negligible.
+    std::vector<double> I;
+    {
+      const std::vector<Cplx> cq(pt.q.begin(), pt.q.end()), cqd(pt.q_dot.begin(), pt.q_dot.end()),
+          cqm(pt.q_m.begin(), pt.q_m.end()), cqmd(pt.q_m_dot.begin(), pt.q_m_dot.end()), cx(pt.x.begin(), pt.x.end()),
+          cjet(jet.begin(), jet.end()), cg(pt.gains.begin(), pt.gains.end());
+      for (const Cplx& v : cloop(cq, cqd, cqm, cqmd, cx, cjet, cg).inter) I.push_back(v.real());
+    }
+    auto g = [&](const char* name, int k = 0) { return pt.gains[L.G(name).offset + k]; };
+    auto at = [&](const char* name, int r, int col = 0) {
+      const BlockInfo& b = L.I(name);
+      return I[b.offset + r * b.cols + col];
+    };
+    const double a1 = g("alpha1"), a2 = g("alpha2"), a3 = g("alpha3"), ks = g("k_s"), kn7 = g("k_n7"),
+                 kn8 = g("k_n8");
+    // V5 and its derivative along the flow, by complex step.
+    const FlowSignals v5 = [&](const FlowState& s, const ClosedLoopEval<Cplx>& e) {
+      return std::vector<Cplx>{V5<Cplx>(robot, L, s.q, s.q_dot, s.q_m, s.q_m_dot, s.x, s.jet, s.gains, e.inter, Phi_true)};
+    };
+    LyapunovPoint lp;
+    lp.V = V5<double>(robot, L, pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, jet, pt.gains, I, Phi_true);
+    lp.V_dot = RatesAlongFlow(cloop, pt, ev, 0, v5).back();
+    lp.flow_scale = RateScales(cloop, pt, ev, v5).back();
+
+    // The analysis' terms, each from its own formula.
+    Eigen::VectorXd eta(n), th(n), y(n), etaL(n), etaa(n), x2t(n), x1t(n), Km(n), K(n), Psi(n), Bk(n), Jk(n);
+    Eigen::MatrixXd M(n, n), Vm(n, n), Om2(n, n), Om4(n, n), Yx(n, L.I("Y_dx").cols);
+    std::vector<double> Mv(n * n), Vmv(n * n);
+    robot.f.mass_matrix(pt.q.data(), robot.theta_true.data(), Mv.data());
+    robot.f.coriolis_matrix(pt.q.data(), pt.q_dot.data(), robot.theta_true.data(), Vmv.data());
+    for (int i = 0; i < n; ++i) {
+      th[i] = std::tanh(pt.jet[i] - pt.q[i]);
+      y[i] = at("y", i);
+      eta[i] = pt.jet[n + i] - pt.q_dot[i] + a1 * th[i] + a2 * y[i];
+      etaL[i] = at("eta_L", i);
+      etaa[i] = at("eta_a", i);
+      x1t[i] = pt.q_m[i] - at("x1_hat", i);
+      x2t[i] = pt.q_m_dot[i] - pt.x[L.S("x2_hat").offset + i];
+      Km[i] = g("K_m", i);
+      K[i] = g("k", i);
+      Psi[i] = g("Psi", i);
+      Bk[i] = g("B", i);
+      Jk[i] = g("J", i);
+      for (int j = 0; j < n; ++j) {
+        M(i, j) = Mv[i * n + j];
+        Vm(i, j) = Vmv[i * n + j];
+        Om2(i, j) = at("Omega_2", i, j);
+        Om4(i, j) = at("Omega_4", i, j);
+      }
+      for (int col = 0; col < Yx.cols(); ++col) Yx(i, col) = at("Y_dx", i, col);
+    }
+    const BlockInfo& Phi = L.I("Phi_v_hat");
+    const int p = Phi.size() / n;
+    Eigen::VectorXd Phit(Phi.size()), Kmx(Phi.size());
+    for (int k = 0; k < Phi.size(); ++k) {
+      Phit[k] = Phi_true[k] - I[Phi.offset + k];
+      Kmx[k] = Km[k / p];
+    }
+    // χ as the remainder of (31'), with η̇ from the plant's accelerations.
+    Eigen::VectorXd eta_dot(n), cosh2y(n);
+    for (int i = 0; i < n; ++i) {
+      const double y_dot = (1 - y[i] * y[i]) * (a2 * th[i] - a3 * y[i]) - K[i] * eta[i];  // (22) in y
+      eta_dot[i] = pt.jet[2 * n + i] - ev.q_ddot[i] + a1 * (1 - th[i] * th[i]) * (pt.jet[n + i] - pt.q_dot[i]) +
+                   a2 * y_dot;
+      cosh2y[i] = 1 / (1 - y[i] * y[i]);
+    }
+    const Eigen::VectorXd chi = M * eta_dot + Vm * eta + a2 * M * K.asDiagonal() * eta -
+                                Km.asDiagonal() * (Yx * Phit) -
+                                (K.array() * Psi.array() * Km.array() * cosh2y.array() * y.array()).matrix() +
+                                (Psi.array() * Km.array() * th.array()).matrix() - Km.asDiagonal() * etaL +
+                                Km.asDiagonal() * x1t;
+    const Eigen::MatrixXd Om2K = Om2 + 2 * Eigen::MatrixXd(Km.asDiagonal());
+    std::vector<double> terms = {
+        -a1 * (Psi.array() * Km.array() * th.array().square()).sum(),
+        -a3 * (Psi.array() * Km.array() * y.array().square()).sum(),
+        -a2 * eta.dot(M * K.asDiagonal() * eta),
+        eta.dot(chi),
+        -ks * etaL.squaredNorm(),
+        -kn7 * (Om2K.transpose() * etaL).squaredNorm(),
+        etaL.dot(Om2K * eta),
+        -ks * etaa.squaredNorm(),
+        -kn8 * (Om4.transpose() * etaa).squaredNorm(),
+        etaa.dot(Om4 * eta),
+        -(Bk.array() / Km.array() * x2t.array().square()).sum()};
+    // Entries with Γ_c = 0 are not adapted: their ηᵀK_m Y_dx Φ̃ stays in V̇5.
+    bool gamma_positive = true;
+    for (int k = 0; k < Phi.size(); ++k)
+      if (g("Gamma", k) == 0) {
+        gamma_positive = false;
+        terms.push_back(eta[k / p] * Km[k / p] * Yx(k / p, k) * Phit[k]);
+      }
+    lp.V_dot_terms = 0;
+    for (double t : terms) {
+      lp.V_dot_terms += t;
+      lp.terms_scale = std::max(lp.terms_scale, std::abs(t));
+    }
+    lp.z2 = eta.squaredNorm() + th.squaredNorm() + y.squaredNorm() + etaL.squaredNorm() + etaa.squaredNorm();
+    lp.chi = chi.norm();
+    lp.x = std::sqrt(eta.squaredNorm() + th.squaredNorm() + y.squaredNorm());
+    lp.m = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff();
+    identity.push_back(std::abs(lp.V_dot - lp.V_dot_terms) /
+                       std::max({lp.terms_scale, lp.flow_scale, std::abs(lp.V_dot), 1e-300}));
+    if (lp.x > 0) c.zeta1 = std::max(c.zeta1, lp.chi / lp.x);
+    c.m1 = std::min(c.m1, lp.m);
+    c.gamma_positive = c.gamma_positive && gamma_positive;
+    const BlockInfo& kb = L.G("k");
+    for (int i = 1; i < kb.size(); ++i) c.scalar_k = c.scalar_k && pt.gains[kb.offset + i] == pt.gains[kb.offset];
+    out.points.push_back(lp);
+  }
+  // (97) with the estimates; gains from the first point (a run has one set).
+  if (!points.empty()) {
+    const ClosedLoopPoint& pt = points.front();
+    auto g = [&](const char* name, int k = 0) { return pt.gains[L.G(name).offset + k]; };
+    double psi_km = INFINITY;
+    for (int i = 0; i < n; ++i) psi_km = std::min(psi_km, g("Psi", i) * g("K_m", i));
+    c.k_n1 = c.zeta1 > 0 ? (g("k") * c.m1 - 1) / (c.zeta1 * c.zeta1) : INFINITY;
+    c.lhs = std::min({g("alpha1") * psi_km, g("alpha3") * psi_km, g("alpha2"), g("k_s")});
+    c.rhs = 1 / (g("alpha2") * c.k_n1) + 1 / g("k_n7") + 1 / g("k_n8");
+    c.beta = c.lhs - c.rhs;
+    c.holds = c.scalar_k && c.gamma_positive && c.k_n1 > 0 && c.beta > 0;
+  }
+  VerifyReport& rep = out.report;
+  rep.subject = "Lyapunov function V5 (94) of ofb, " + robot.name;
+  if (identity_check)
+    rep.checks.push_back(Summarise("dV5/dt = terms of the analysis (docs/ofb.md)", "complex-step", identity, 1e-9,
+                                   "relative to the largest term or flow component"));
+  if (c.holds) {
+    std::vector<double> excess, increase;
+    for (const LyapunovPoint& lp : out.points)
+      excess.push_back(std::max(0.0, lp.V_dot_terms + c.beta * lp.z2) / std::max(lp.terms_scale, 1e-300));
+    rep.checks.push_back(Summarise("dV5/dt <= -beta |z|^2 (97 holds)", "terms", excess, 1e-12,
+                                   "excess relative to the largest term"));
+    if (ordered)
+      for (size_t k = 1; k < out.points.size(); ++k)
+        increase.push_back(std::max(0.0, out.points[k].V - out.points[k - 1].V) /
+                           std::max(std::abs(out.points[k - 1].V), 1e-300));
+    if (ordered && !increase.empty())
+      rep.checks.push_back(Summarise("V5 non-increasing along the run", "direct", increase, 1e-9));
+  }
+  return out;
+}
+
+std::string FormatLyapunovCheck(const LyapunovCheck& check) {
+  const Condition97& c = check.condition;
+  std::string s = FormatReport(check.report);
+  double max_vdot = -INFINITY;
+  int positive = 0;
+  for (const LyapunovPoint& lp : check.points) {
+    max_vdot = std::max(max_vdot, lp.V_dot_terms);
+    positive += lp.V_dot_terms > 1e-9 * std::max(lp.terms_scale, 1e-300);
+  }
+  s += fmt::format(
+      "  condition (97) on these {} points: zeta1 = max |chi|/|x| = {:.6g}, m1 = min lambda_min(M) = {:.6g},\n"
+      "    k_n1 = (k m1 - 1)/zeta1^2 = {:.6g}; left side {:.6g}, right side {:.6g}: beta = {:.6g}{}{}{}\n"
+      "  dV5/dt > 0 at {} of {} points (largest {:.6g})\n",
+      check.points.size(), c.zeta1, c.m1, c.k_n1, c.lhs, c.rhs, c.beta, c.holds ? " (holds)" : " (does NOT hold)",
+      c.scalar_k ? "" : "; k is not one scalar", c.gamma_positive ? "" : "; Gamma is not positive definite",
+      positive, check.points.size(), max_vdot);
+  return s;
+}
+
+}  // namespace rlfj
