@@ -7,7 +7,7 @@ namespace rlfj {
 using GiNaC::ex;
 using GiNaC::symbol;
 
-ControllerDerivation DeriveOfb(SymbolicModel& m) {
+ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   Dag& dag = m.dag;
   LinkDesign L = DeriveLinkDesign(m);
   const int n = L.n, p = L.p;
@@ -74,7 +74,8 @@ ControllerDerivation DeriveOfb(SymbolicModel& m) {
   for (int i = 0; i < n; ++i) Omega1[i] = dag.Derivative(q_md[i], drift);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) Omega2[i * n + j] = dag.Derivative(q_md[i], along_eta[j]);
-  for (int i = 0; i < n; ++i) eta_L[i] = dag.Add(q_md[i] - x1_hat[i]);  // (23) with the observer's x̂1 for q_m
+  for (int i = 0; i < n; ++i)  // (23) with the observer's x̂1 for q_m
+    eta_L[i] = dag.Add(q_md[i] - (opt.eta_L_from_q_m ? ex(d.q_m[i]) : x1_hat[i]));
 
   // (91): η̇_L = Ω1 + (Ω2 + K_m) η − x̂2, and the link error system adds ηᵀK_m η_L,
   // so the η–η_L cross term is η_Lᵀ(Ω2 + 2K_m)η ("2K_f" in the paper):

@@ -16,7 +16,14 @@ namespace rlfj {
 // Throws std::runtime_error naming the term and the offending symbol when a
 // result is not implementable (uses q_m, q̇, q̇_m, η or a true parameter) or
 // an affinity claim fails.
-ControllerDerivation DeriveOfb(SymbolicModel& model);
+struct OfbOptions {
+  // Test hook: form η_L = q_md − q_m with the unmeasured actuator position, as
+  // the paper's reference to (23) reads; the implementability proof must then
+  // reject it.
+  bool eta_L_from_q_m = false;
+};
+
+ControllerDerivation DeriveOfb(SymbolicModel& model, const OfbOptions& options = {});
 
 }  // namespace rlfj
 

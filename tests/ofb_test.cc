@@ -7,6 +7,9 @@
 #include <cmath>
 #include <string>
 
+#include "codegen/description.h"
+#include "codegen/model.h"
+#include "codegen/ofb.h"
 #include "runtime/feedforward.h"
 #include "runtime/generated_controller.h"
 #include "runtime/psfb_gains.h"
@@ -32,6 +35,21 @@ TEST_P(OfbIdentities, EveryDerivedIdentityHoldsAlongTheClosedLoop) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, OfbIdentities, ::testing::Values("imi2", "spong1", "planar3"),
                          [](const auto& info) { return std::string(info.param); });
+
+TEST(OfbDerivation, RejectsAControllerThatUsesTheActuatorPosition) {
+  const PlantDescription d = LoadDescription(std::string(RLFJ_SOURCE_DIR) + "/robots/imi2.yaml");
+  SymbolicModel m = BuildModel(d);
+  try {
+    DeriveOfb(m, {.eta_L_from_q_m = true});
+    FAIL() << "the implementability proof accepted eta_L = q_md - q_m";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'qm1', the actuator position q_m, which output feedback does not measure"),
+              std::string::npos)
+        << e.what();
+  }
+  SymbolicModel ok = BuildModel(d);
+  EXPECT_NO_THROW(DeriveOfb(ok));
+}
 
 // Output feedback: the q_m argument of the generated functions is never read.
 TEST(GeneratedOfb, DoesNotReadTheActuatorPosition) {
