@@ -1,5 +1,5 @@
-// Nanoseconds per call of the generated PSFB controller (u and all state
-// derivatives, generated/<robot>/psfb.hpp), through the registry as the
+// Nanoseconds per call of the generated PSFB and OFB controllers (u and all
+// state derivatives, generated/<robot>/psfb.hpp, ofb.hpp), through the registry as the
 // simulator calls it, at random closed-loop points. The baseline measured in
 // the same process is one evaluation of the plant's right-hand side of eq. (1)
 // for the same robot (runtime's Plant, as the simulator calls it): the ratio
@@ -19,29 +19,33 @@ namespace {
 
 constexpr int kPoints = 256;
 
-double DerivativeFlops(const std::string& robot) {
+double DerivativeFlops(const std::string& robot, const char* kind) {
   std::ifstream in(std::string(RLFJ_SOURCE_DIR) + "/generated/" + robot + "/meta.json");
   const nlohmann::json meta = nlohmann::json::parse(in);  // named: the loop below refers into it
-  for (const auto& f : meta["psfb"]["functions"])
+  for (const auto& f : meta[kind]["functions"])
     if (f["name"] == "derivative") return f["flops"].get<double>();
   return 0;
 }
 
-void BM_PsfbDerivative(benchmark::State& state, const char* name) {
+void BM_ControllerDerivative(benchmark::State& state, const char* name, const char* kind) {
   const RobotModel& r = FindRobot(name);
-  const std::vector<ClosedLoopPoint> pts = RandomClosedLoopPoints(r, kPoints, 1);
-  std::vector<double> u(r.dof), x_dot(r.psfb.num_states);
+  const GeneratedControllerInfo& c = r.Controller(kind);
+  const std::vector<ClosedLoopPoint> pts = RandomClosedLoopPoints(r, kPoints, 1, kind);
+  std::vector<double> u(r.dof), x_dot(c.num_states);
   size_t k = 0;
   for (auto _ : state) {
     const ClosedLoopPoint& p = pts[k++ % kPoints];
     benchmark::DoNotOptimize(
-        r.psfb.f.derivative(p.jet.data(), p.q.data(), p.q_m.data(), p.x.data(), p.gains.data(), u.data(), x_dot.data()));
+        c.f.derivative(p.jet.data(), p.q.data(), p.q_m.data(), p.x.data(), p.gains.data(), u.data(), x_dot.data()));
     benchmark::DoNotOptimize(u.data());
     benchmark::DoNotOptimize(x_dot.data());
   }
-  state.counters["flops"] = DerivativeFlops(name);
-  state.counters["states"] = r.psfb.num_states;
+  state.counters["flops"] = DerivativeFlops(name, kind);
+  state.counters["states"] = c.num_states;
 }
+
+void BM_PsfbDerivative(benchmark::State& state, const char* name) { BM_ControllerDerivative(state, name, "psfb"); }
+void BM_OfbDerivative(benchmark::State& state, const char* name) { BM_ControllerDerivative(state, name, "ofb"); }
 
 void BM_PlantRhs(benchmark::State& state, const char* name) {
   const RobotModel& r = FindRobot(name);
@@ -60,10 +64,13 @@ void BM_PlantRhs(benchmark::State& state, const char* name) {
 }
 
 BENCHMARK_CAPTURE(BM_PsfbDerivative, imi2, "imi2");
+BENCHMARK_CAPTURE(BM_OfbDerivative, imi2, "imi2");
 BENCHMARK_CAPTURE(BM_PlantRhs, imi2, "imi2");
 BENCHMARK_CAPTURE(BM_PsfbDerivative, spong1, "spong1");
+BENCHMARK_CAPTURE(BM_OfbDerivative, spong1, "spong1");
 BENCHMARK_CAPTURE(BM_PlantRhs, spong1, "spong1");
 BENCHMARK_CAPTURE(BM_PsfbDerivative, planar3, "planar3");
+BENCHMARK_CAPTURE(BM_OfbDerivative, planar3, "planar3");
 BENCHMARK_CAPTURE(BM_PlantRhs, planar3, "planar3");
 
 }  // namespace
