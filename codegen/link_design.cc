@@ -88,6 +88,16 @@ LinkDesign DeriveLinkDesign(SymbolicModel& m) {
   return L;
 }
 
+ControllerDerivation LinkDesign::NewDerivation() const {
+  ControllerDerivation d;
+  d.n = n;
+  d.p = p;
+  d.qd_jet = qd_jet;
+  d.q = q;
+  d.q_m = NumberedSymbols("qm", n);
+  return d;
+}
+
 std::vector<ex> LinkDesign::Expanded(const std::vector<ex>& Y) const {
   const int np = n * p;
   std::vector<ex> Yx(n * np, ex(0));

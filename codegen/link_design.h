@@ -34,6 +34,10 @@ struct LinkDesign {
   // Time derivatives of the inputs: the jet shifts, q̇ = q̇_d − η + s_e, ṗ, ẇ.
   GiNaC::exmap jet_seeds, seeds;
 
+  // A controller derivation with this design's sizes and runtime inputs (the
+  // desired jet, q, and the q_m symbols) filled in.
+  ControllerDerivation NewDerivation() const;
+
   // Y_dx (16): the block-diagonal expansion of the rows of an n×p `Y`.
   std::vector<GiNaC::ex> Expanded(const std::vector<GiNaC::ex>& Y) const;
 

@@ -11,12 +11,7 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   Dag& dag = m.dag;
   LinkDesign L = DeriveLinkDesign(m);
   const int n = L.n, p = L.p;
-  ControllerDerivation d;
-  d.n = n;
-  d.p = p;
-  d.qd_jet = L.qd_jet;
-  d.q = L.q;
-  d.q_m = NumberedSymbols("qm", n);
+  ControllerDerivation d = L.NewDerivation();
   const auto rho = NumberedSymbols("rho", n), x2_hat = NumberedSymbols("x2_hat", n);
   d.states = {L.InputBlockOf("p"), L.InputBlockOf("w"),
               InputBlock("rho", rho, "observer auxiliary state ϱ, eq. (86) corrected; x̂1 = ϱ − K_m e (88)"),

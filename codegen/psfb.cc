@@ -14,13 +14,7 @@ ControllerDerivation DerivePsfb(SymbolicModel& m, const PsfbOptions& opt) {
   Dag& dag = m.dag;
   LinkDesign L = DeriveLinkDesign(m);
   const int n = L.n, p = L.p;
-  ControllerDerivation d;
-  d.n = n;
-  d.p = p;
-  // ---- runtime inputs
-  d.qd_jet = L.qd_jet;
-  d.q = L.q;
-  d.q_m = NumberedSymbols("qm", n);
+  ControllerDerivation d = L.NewDerivation();
   const auto e01 = NumberedSymbols("eps01_", n), e02 = NumberedSymbols("eps02_", n),
              e11 = NumberedSymbols("eps11_", n), e12 = NumberedSymbols("eps12_", n),
              e21 = NumberedSymbols("eps21_", n), e22 = NumberedSymbols("eps22_", n),

@@ -15,6 +15,58 @@ namespace {
 
 using Cplx = std::complex<double>;
 
+// η of (21) from the true q̇, which the controller cannot see.
+Eigen::VectorXd TrueEta(const GeneratedControllerInfo& info, const ClosedLoopPoint& pt, const std::vector<double>& I) {
+  const int n = static_cast<int>(pt.q.size());
+  const BlockInfo &e = GeneratedControllerInfo::Find(info.intermediate_blocks, "e"),
+                  &y = GeneratedControllerInfo::Find(info.intermediate_blocks, "y");
+  const double a1 = pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, "alpha1").offset],
+               a2 = pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, "alpha2").offset];
+  Eigen::VectorXd eta(n);
+  for (int i = 0; i < n; ++i)
+    eta[i] = (pt.jet[n + i] - pt.q_dot[i]) + a1 * std::tanh(I[e.offset + i]) + a2 * I[y.offset + i];
+  return eta;
+}
+
+// The link-side identities of Section 3.2, shared by psfb and ofb: Ẏ_dx, Ÿ_dx,
+// ẏ of (22) and Φ̂̇_v = Γ Y_dxᵀ η (30), from the intermediates I and their rates.
+void LinkIdentities(const GeneratedControllerInfo& info, const ClosedLoopPoint& pt, const std::vector<double>& I,
+                    const std::vector<double>& rates, const Eigen::VectorXd& eta, IdentityResidual* Y_dot,
+                    IdentityResidual* Y_ddot, IdentityResidual* y_dot, IdentityResidual* Phi_dot) {
+  auto blk = [&](const char* name) { return GeneratedControllerInfo::Find(info.intermediate_blocks, name); };
+  auto gain = [&](const char* name, int k = 0) {
+    return pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, name).offset + k];
+  };
+  const BlockInfo Yx = blk("Y_dx"), Yxd = blk("Y_dx_dot"), Yxdd = blk("Y_dx_ddot"), Phi = blk("Phi_v_hat"),
+                  y = blk("y"), e = blk("e");
+  const int n = static_cast<int>(eta.size()), np = Phi.size();
+  Y_dot->lhs.resize(Yx.size());
+  Y_dot->rhs.resize(Yx.size());
+  Y_ddot->lhs.resize(Yx.size());
+  Y_ddot->rhs.resize(Yx.size());
+  for (int k = 0; k < Yx.size(); ++k) {
+    Y_dot->lhs[k] = rates[Yx.offset + k];
+    Y_dot->rhs[k] = I[Yxd.offset + k];
+    Y_ddot->lhs[k] = rates[Yxd.offset + k];
+    Y_ddot->rhs[k] = I[Yxdd.offset + k];
+  }
+  y_dot->lhs.resize(n);
+  y_dot->rhs.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double yi = I[y.offset + i];
+    y_dot->lhs[i] = rates[y.offset + i];
+    y_dot->rhs[i] = (1 - yi * yi) * (gain("alpha2") * std::tanh(I[e.offset + i]) - gain("alpha3") * yi) -
+                    gain("k", i) * eta[i];
+  }
+  Phi_dot->lhs.resize(np);
+  Phi_dot->rhs.resize(np);
+  for (int k = 0; k < np; ++k) {
+    const int i = k / (np / n);
+    Phi_dot->lhs[k] = rates[Phi.offset + k];
+    Phi_dot->rhs[k] = gain("Gamma", k) * I[Yx.offset + i * np + k] * eta[i];
+  }
+}
+
 }  // namespace
 
 std::vector<ClosedLoopPoint> RandomClosedLoopPoints(const RobotModel& robot, int count, uint64_t seed,
@@ -71,11 +123,9 @@ VerifyReport VerifyPsfb(const RobotModel& robot, const std::vector<ClosedLoopPoi
   auto blk = [&](const char* name) { return GeneratedControllerInfo::Find(info.intermediate_blocks, name); };
   auto gblk = [&](const char* name) { return GeneratedControllerInfo::Find(info.gain_blocks, name); };
   auto sblk = [&](const char* name) { return GeneratedControllerInfo::Find(info.state_blocks, name); };
-  const BlockInfo Yx = blk("Y_dx"), Yxd = blk("Y_dx_dot"), Yxdd = blk("Y_dx_ddot"), Phi = blk("Phi_v_hat"),
-                  qmd = blk("q_md"), a = blk("a"), O1 = blk("Omega_1"), YL = blk("Y_L"), etaL = blk("eta_L"),
+  const BlockInfo qmd = blk("q_md"), a = blk("a"), O1 = blk("Omega_1"), YL = blk("Y_L"), etaL = blk("eta_L"),
                   etam = blk("eta_m"), O2 = blk("Omega_2"), O3 = blk("Omega_3"), O4 = blk("Omega_4"),
-                  Yf = blk("Y_f"), y = blk("y"), e = blk("e"), um = blk("u_m");
-  const int np = Phi.size();
+                  Yf = blk("Y_f"), um = blk("u_m");
   const PsfbTruth truth = TruePsfbParameters(robot);
 
   enum Id { kYdot, kYddot, kQmd, kY, kPhi, kEtaL, kEtaM, kRt, kCount };
@@ -113,8 +163,7 @@ VerifyReport VerifyPsfb(const RobotModel& robot, const std::vector<ClosedLoopPoi
     auto at = [&](const BlockInfo& b, int r, int c = 0) { return I[b.offset + r * b.cols + c]; };
     auto gain = [&](const char* name, int k = 0) { return g[gblk(name).offset + k]; };
     auto state = [&](const char* name, int k) { return pt.x[sblk(name).offset + k]; };
-    const double alpha1 = gain("alpha1"), alpha2 = gain("alpha2"), alpha3 = gain("alpha3"), kf1 = gain("k_f1"),
-                 kf2 = gain("k_f2");
+    const double kf1 = gain("k_f1"), kf2 = gain("k_f2");
     // True signals the controller cannot see.
     Eigen::VectorXd eta(n), rt1(n), rt2(n);
     {
@@ -123,8 +172,8 @@ VerifyReport VerifyPsfb(const RobotModel& robot, const std::vector<ClosedLoopPoi
       for (double v : pt.q_m_dot) here.q_m_dot.push_back(v);
       for (double v : pt.x) here.x.push_back(v);
       const std::vector<Cplx> r = rtilde(here, {});
+      eta = TrueEta(info, pt, I);
       for (int i = 0; i < n; ++i) {
-        eta[i] = (pt.jet[n + i] - pt.q_dot[i]) + alpha1 * std::tanh(at(e, i)) + alpha2 * at(y, i);  // (21)
         rt1[i] = r[i].real();
         rt2[i] = r[n + i].real();
       }
@@ -132,22 +181,11 @@ VerifyReport VerifyPsfb(const RobotModel& robot, const std::vector<ClosedLoopPoi
     auto identities = [&](const std::vector<double>& rates, bool complex_step) {
       auto d = [&](const BlockInfo& b, int r, int c = 0) { return rates[b.offset + r * b.cols + c]; };
       std::vector<IdentityResidual> id(kCount);
-      id[kYdot].lhs.resize(Yx.size());
-      id[kYdot].rhs.resize(Yx.size());
-      id[kYddot].lhs.resize(Yx.size());
-      id[kYddot].rhs.resize(Yx.size());
-      for (int k = 0; k < Yx.size(); ++k) {
-        id[kYdot].lhs[k] = rates[Yx.offset + k];
-        id[kYdot].rhs[k] = I[Yxd.offset + k];
-        id[kYddot].lhs[k] = rates[Yxd.offset + k];
-        id[kYddot].rhs[k] = I[Yxdd.offset + k];
-      }
-      for (Id k : {kQmd, kY, kEtaL, kEtaM}) {
+      LinkIdentities(info, pt, I, rates, eta, &id[kYdot], &id[kYddot], &id[kY], &id[kPhi]);
+      for (Id k : {kQmd, kEtaL, kEtaM}) {
         id[k].lhs.resize(n);
         id[k].rhs.resize(n);
       }
-      id[kPhi].lhs.resize(np);
-      id[kPhi].rhs.resize(np);
       id[kRt].lhs.resize(2 * n);
       id[kRt].rhs.resize(2 * n);
       for (int i = 0; i < n; ++i) {
@@ -164,9 +202,6 @@ VerifyReport VerifyPsfb(const RobotModel& robot, const std::vector<ClosedLoopPoi
         }
         id[kQmd].lhs[i] = d(qmd, i);
         id[kQmd].rhs[i] = at(a, i) + o1;
-        const double yi = at(y, i);
-        id[kY].lhs[i] = d(y, i);
-        id[kY].rhs[i] = (1 - yi * yi) * (alpha2 * std::tanh(at(e, i)) - alpha3 * yi) - gain("k", i) * eta[i];
         id[kEtaL].lhs[i] = d(etaL, i);
         id[kEtaL].rhs[i] = ylth_i / Ji + o1 - rt2[i] - state("v_02", i) / Ji;
         // η̇_m + u = u̇_m + k_f2 v01 (eq. 59 with v̇02 = −k_f2 v01 + u), checked
@@ -187,11 +222,6 @@ VerifyReport VerifyPsfb(const RobotModel& robot, const std::vector<ClosedLoopPoi
                              robot.B[i] * (pt.q_m[i] + state("eps_12", i)) + robot.K_m[i] * state("eps_22", i);
           ylth.push_back(std::abs(ylth_i - def) / std::max({std::abs(def), std::abs(ylth_i), 1e-300}));
         }
-      }
-      for (int k = 0; k < np; ++k) {
-        const int i = k / (np / n);
-        id[kPhi].lhs[k] = d(Phi, k);
-        id[kPhi].rhs[k] = g[gblk("Gamma").offset + k] * I[Yx.offset + i * np + k] * eta[i];
       }
       return id;
     };
@@ -240,12 +270,10 @@ VerifyReport VerifyOfb(const RobotModel& robot, const std::vector<ClosedLoopPoin
   ClosedLoop<Cplx> cloop(robot, "ofb");
   auto blk = [&](const char* name) { return GeneratedControllerInfo::Find(info.intermediate_blocks, name); };
   auto gblk = [&](const char* name) { return GeneratedControllerInfo::Find(info.gain_blocks, name); };
-  const BlockInfo Yx = blk("Y_dx"), Yxd = blk("Y_dx_dot"), Yxdd = blk("Y_dx_ddot"), Phi = blk("Phi_v_hat"),
-                  qmd = blk("q_md"), O1 = blk("Omega_1"), O2 = blk("Omega_2"), x1 = blk("x1_hat"),
+  const BlockInfo qmd = blk("q_md"), O1 = blk("Omega_1"), O2 = blk("Omega_2"), x1 = blk("x1_hat"),
                   etaL = blk("eta_L"), x2d = blk("x_2d"), etaa = blk("eta_a"), O3 = blk("Omega_3"),
-                  O4 = blk("Omega_4"), y = blk("y"), e = blk("e");
+                  O4 = blk("Omega_4");
   const BlockInfo x2 = GeneratedControllerInfo::Find(info.state_blocks, "x2_hat");
-  const int np = Phi.size();
 
   enum Id { kYdot, kYddot, kQmd, kY, kPhi, kX1, kX2d, kEtaL, kEtaA, kObs1, kObs2, kCount };
   const char* names[kCount] = {"Y_dx_dot = d/dt Y_dx",
@@ -268,11 +296,10 @@ VerifyReport VerifyOfb(const RobotModel& robot, const std::vector<ClosedLoopPoin
     const auto& I = ev.inter;
     auto at = [&](const BlockInfo& b, int r, int c = 0) { return I[b.offset + r * b.cols + c]; };
     auto gain = [&](const char* name, int k = 0) { return g[gblk(name).offset + k]; };
-    const double alpha1 = gain("alpha1"), alpha2 = gain("alpha2"), alpha3 = gain("alpha3"), ks = gain("k_s"),
-                 kn7 = gain("k_n7"), kn8 = gain("k_n8");
-    Eigen::VectorXd eta(n), Km(n), Jk(n), Bk(n);
+    const double ks = gain("k_s"), kn7 = gain("k_n7"), kn8 = gain("k_n8");
+    const Eigen::VectorXd eta = TrueEta(info, pt, I);
+    Eigen::VectorXd Km(n), Jk(n), Bk(n);
     for (int i = 0; i < n; ++i) {
-      eta[i] = (pt.jet[n + i] - pt.q_dot[i]) + alpha1 * std::tanh(at(e, i)) + alpha2 * at(y, i);  // (21)
       Km[i] = gain("K_m", i);
       Jk[i] = gain("J", i);
       Bk[i] = gain("B", i);
@@ -296,29 +323,15 @@ VerifyReport VerifyOfb(const RobotModel& robot, const std::vector<ClosedLoopPoin
     auto identities = [&](const std::vector<double>& rates, bool) {
       auto d = [&](const BlockInfo& b, int r, int c = 0) { return rates[b.offset + r * b.cols + c]; };
       std::vector<IdentityResidual> id(kCount);
-      for (Id k : {kYdot, kYddot}) {
-        id[k].lhs.resize(Yx.size());
-        id[k].rhs.resize(Yx.size());
-      }
-      for (int k = 0; k < Yx.size(); ++k) {
-        id[kYdot].lhs[k] = rates[Yx.offset + k];
-        id[kYdot].rhs[k] = I[Yxd.offset + k];
-        id[kYddot].lhs[k] = rates[Yxd.offset + k];
-        id[kYddot].rhs[k] = I[Yxdd.offset + k];
-      }
-      for (Id k : {kQmd, kY, kX1, kX2d, kEtaL, kEtaA, kObs1, kObs2}) {
+      LinkIdentities(info, pt, I, rates, eta, &id[kYdot], &id[kYddot], &id[kY], &id[kPhi]);
+      for (Id k : {kQmd, kX1, kX2d, kEtaL, kEtaA, kObs1, kObs2}) {
         id[k].lhs.resize(n);
         id[k].rhs.resize(n);
       }
-      id[kPhi].lhs.resize(np);
-      id[kPhi].rhs.resize(np);
       const Eigen::VectorXd o2 = Om2 * eta, o4 = Om4 * eta;
       for (int i = 0; i < n; ++i) {
         id[kQmd].lhs[i] = d(qmd, i);
         id[kQmd].rhs[i] = at(O1, i) + o2[i];
-        const double yi = at(y, i);
-        id[kY].lhs[i] = d(y, i);
-        id[kY].rhs[i] = (1 - yi * yi) * (alpha2 * std::tanh(at(e, i)) - alpha3 * yi) - gain("k", i) * eta[i];
         id[kX1].lhs[i] = d(x1, i);
         id[kX1].rhs[i] = pt.x[x2.offset + i] - Km[i] * eta[i];
         id[kX2d].lhs[i] = d(x2d, i);
@@ -337,11 +350,6 @@ VerifyReport VerifyOfb(const RobotModel& robot, const std::vector<ClosedLoopPoin
         id[kObs2].lhs[i] = Jk[i] * (ev.q_m_ddot[i] - ev.x_dot[x2.offset + i]);
         id[kObs2].rhs[i] = -Km[i] * x1t[i] - Bk[i] * x2t[i];
         id[kObs2].terms = std::max(id[kObs2].terms, std::abs(ev.u[i]));
-      }
-      for (int k = 0; k < np; ++k) {
-        const int i = k / (np / n);
-        id[kPhi].lhs[k] = d(Phi, k);
-        id[kPhi].rhs[k] = g[gblk("Gamma").offset + k] * I[Yx.offset + i * np + k] * eta[i];
       }
       return id;
     };
