@@ -67,7 +67,7 @@ class PositionRecorder final : public SimulationObserver {
  public:
   explicit PositionRecorder(int n) : n_(n) {}
   void Begin(const std::vector<std::string>& columns) override {
-    const std::vector<std::string> expected = LogColumns(n_, SimulationMode::kContinuous, {});
+    const std::vector<std::string> expected = LogColumns(n_, SimulationMode::kContinuous, {}, {});
     if (columns != expected) throw std::logic_error("output error: unexpected simulator log columns");
     q_ = static_cast<int>(std::find(columns.begin(), columns.end(), "q1") - columns.begin());
     q_m_ = static_cast<int>(std::find(columns.begin(), columns.end(), "q_m1") - columns.begin());

@@ -34,6 +34,16 @@ class Controller {
   virtual int num_states() const = 0;
   // Names of the states, in order (for logs), e.g. "p1", "theta_L_hat3".
   virtual std::vector<std::string> state_names() const = 0;
+  // Names of the signals the controller computes from (t, q, q_m, x) that a
+  // log carries after its states because they are not states themselves (the
+  // PSFB's link-parameter estimate Φ̂_v, Remark 2); none by default.
+  virtual std::vector<std::string> output_names() const { return {}; }
+  // Their values at one instant, output_names().size() of them, from the same
+  // inputs as Evaluate.
+  virtual ControllerStatus Outputs(double /*t*/, const TrajectoryJet<double>& /*qd*/, const double* /*q*/,
+                                   const double* /*q_m*/, const double* /*x*/, double* /*out*/) const {
+    return {};
+  }
   // x(0) from the first measurements.
   virtual void InitialState(double t0, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
                             double* x) const = 0;

@@ -1,5 +1,6 @@
 #include "runtime/psfb_controller.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace rlfj {
@@ -16,6 +17,20 @@ PsfbController::PsfbController(const RobotModel& robot, std::vector<double> gain
   if (static_cast<int>(gains_.size()) != robot.psfb.num_gains)
     throw std::invalid_argument("PSFB gains: expected " + std::to_string(robot.psfb.num_gains) + " values");
   cgains_.assign(gains_.begin(), gains_.end());
+  phi_v_hat_ = PsfbInfo::Find(robot.psfb.intermediate_blocks, "Phi_v_hat");
+}
+
+std::vector<std::string> PsfbController::output_names() const {
+  const auto first = robot_.psfb.intermediate_names.begin() + phi_v_hat_.offset;
+  return {first, first + phi_v_hat_.size()};
+}
+
+ControllerStatus PsfbController::Outputs(double, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
+                                         const double* x, double* out) const {
+  std::vector<double> all(static_cast<size_t>(robot_.psfb.num_intermediates));
+  const ControllerStatus s = Intermediates(qd, q, q_m, x, all.data());
+  if (s.ok) std::copy_n(all.begin() + phi_v_hat_.offset, phi_v_hat_.size(), out);
+  return s;
 }
 
 void PsfbController::InitialState(double, const TrajectoryJet<double>& qd, const double* q, const double* q_m,

@@ -20,6 +20,11 @@ class PsfbController : public Controller {
   int dof() const override { return robot_.dof; }
   int num_states() const override { return robot_.psfb.num_states; }
   std::vector<std::string> state_names() const override { return robot_.psfb.state_names; }
+  // The intermediate Phi_v_hat (n·p): Φ̂_v = Φ̂_v(0) + Γ (Y_dxᵀ e + w), the
+  // link-parameter estimate, which is not a state (w is).
+  std::vector<std::string> output_names() const override;
+  ControllerStatus Outputs(double t, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
+                           const double* x, double* out) const override;
   void InitialState(double t0, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
                     double* x) const override;
   ControllerStatus Evaluate(double t, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
@@ -39,6 +44,7 @@ class PsfbController : public Controller {
   std::vector<double> gains_;
   std::vector<std::complex<double>> cgains_;
   std::string name_;
+  BlockInfo phi_v_hat_;  // the block of Phi_v_hat in the intermediates
 };
 
 // Flattens a jet as the generated code expects it: jet[k*n + i].

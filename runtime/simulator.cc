@@ -366,7 +366,7 @@ class RowBuilder {
   RowBuilder(int n, bool sampled) : n_(n), sampled_(sampled) {}
   const std::vector<double>& Build(double t, const TrajectoryJet<double>& jet, const double* x_plant,
                                    const double* u, const double* q_meas, const double* q_m_meas, const double* u_cmd,
-                                   const std::vector<double>& x_c) {
+                                   const std::vector<double>& x_c, const std::vector<double>& outputs) {
     row_.clear();
     row_.push_back(t);
     const double *q = x_plant, *qdot = x_plant + n_, *q_m = x_plant + 2 * n_, *q_mdot = x_plant + 3 * n_;
@@ -387,6 +387,7 @@ class RowBuilder {
       put([&](int i) { return u_cmd[i]; });
     }
     row_.insert(row_.end(), x_c.begin(), x_c.end());
+    row_.insert(row_.end(), outputs.begin(), outputs.end());
     return row_;
   }
 
@@ -419,22 +420,24 @@ SimulationResult RunContinuous(const RunContext& c) {
   integ.SetStopTime(c.o.t_final);
   RowBuilder rows(n, false);
   std::vector<double> u(static_cast<size_t>(n)), xc_dot(static_cast<size_t>(nc));
+  std::vector<double> ctrl_out(c.controller.output_names().size());
 
   // Logs the state at t; false (with r.message) if it is not a valid state.
   auto log = [&](double t, const double* X) {
     c.trajectory.Evaluate(t, &jet);
     x_c.assign(X + 4 * n, X + 4 * n + nc);
-    const ControllerStatus s = c.controller.Evaluate(t, jet, X, X + 2 * n, x_c.data(), u.data(), xc_dot.data());
+    ControllerStatus s = c.controller.Evaluate(t, jet, X, X + 2 * n, x_c.data(), u.data(), xc_dot.data());
+    if (s.ok && c.observer) s = c.controller.Outputs(t, jet, X, X + 2 * n, x_c.data(), ctrl_out.data());
     if (!s.ok) {
       r.message = fmt::format("t = {:.9g} s: controller '{}': {}", t, c.controller.name(), s.message);
       return false;
     }
-    if (!AllFinite(X, X0.size()) || !AllFinite(u.data(), u.size())) {
-      r.message = fmt::format("t = {:.9g} s: non-finite state or torque", t);
+    if (!AllFinite(X, X0.size()) || !AllFinite(u.data(), u.size()) || !AllFinite(ctrl_out.data(), ctrl_out.size())) {
+      r.message = fmt::format("t = {:.9g} s: non-finite state, torque or controller output", t);
       return false;
     }
     if (c.observer) {
-      c.observer->Row(rows.Build(t, jet, X, u.data(), nullptr, nullptr, nullptr, x_c));
+      c.observer->Row(rows.Build(t, jet, X, u.data(), nullptr, nullptr, nullptr, x_c, ctrl_out));
       c.observer->Progress(t);
     }
     r.t_reached = t;
@@ -474,6 +477,7 @@ SimulationResult RunSampled(const RunContext& c) {
   std::vector<double> q_meas(static_cast<size_t>(n)), q_m_meas(static_cast<size_t>(n));
   std::vector<double> u_cmd(static_cast<size_t>(n)), u(static_cast<size_t>(n));
   std::vector<double> x_c(static_cast<size_t>(nc)), xc_dot(static_cast<size_t>(nc));
+  std::vector<double> ctrl_out(c.controller.output_names().size());
   TrajectoryJet<double> jet = c.trajectory.At(o.t0);
   const double* x0 = c.x_plant0.data();
   sensor.Measure(n, x0, x0 + 2 * n, q_meas.data(), q_m_meas.data());
@@ -490,23 +494,27 @@ SimulationResult RunSampled(const RunContext& c) {
     if (k > 0) sensor.Measure(n, X, X + 2 * n, q_meas.data(), q_m_meas.data());
     if (exact && k > 0) x_c.assign(X + 4 * n, X + 4 * n + nc);
     c.trajectory.Evaluate(t_k, &jet);
-    const ControllerStatus s =
+    const bool log_row = c.observer && (k % decimation == 0 || k == samples);
+    ControllerStatus s =
         c.controller.Evaluate(t_k, jet, q_meas.data(), q_m_meas.data(), x_c.data(), u_cmd.data(), xc_dot.data());
+    if (s.ok && log_row)
+      s = c.controller.Outputs(t_k, jet, q_meas.data(), q_m_meas.data(), x_c.data(), ctrl_out.data());
     if (!s.ok) {
       r.message = fmt::format("t = {:.9g} s: controller '{}': {}", t_k, c.controller.name(), s.message);
       break;
     }
     if (!AllFinite(X, static_cast<size_t>(4 * n)) || !AllFinite(u_cmd.data(), u_cmd.size()) ||
-        !AllFinite(xc_dot.data(), xc_dot.size()) || !AllFinite(x_c.data(), x_c.size())) {
-      r.message = fmt::format("t = {:.9g} s: non-finite state, torque or controller derivative", t_k);
+        !AllFinite(xc_dot.data(), xc_dot.size()) || !AllFinite(x_c.data(), x_c.size()) ||
+        !AllFinite(ctrl_out.data(), ctrl_out.size())) {
+      r.message = fmt::format("t = {:.9g} s: non-finite state, torque or controller derivative or output", t_k);
       break;
     }
     for (int i = 0; i < n; ++i)
       u[i] = o.torque_limit.empty() ? u_cmd[i] : std::clamp(u_cmd[i], -o.torque_limit[i], o.torque_limit[i]);
     r.t_reached = t_k;
     r.samples = k + 1;
-    if (c.observer && (k % decimation == 0 || k == samples)) {
-      c.observer->Row(rows.Build(t_k, jet, X, u.data(), q_meas.data(), q_m_meas.data(), u_cmd.data(), x_c));
+    if (log_row) {
+      c.observer->Row(rows.Build(t_k, jet, X, u.data(), q_meas.data(), q_m_meas.data(), u_cmd.data(), x_c, ctrl_out));
       c.observer->Progress(t_k);
     }
     if (k == samples) {
@@ -537,13 +545,15 @@ SimulationResult RunSampled(const RunContext& c) {
 
 }  // namespace
 
-std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vector<std::string>& controller_states) {
+std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vector<std::string>& controller_states,
+                                    const std::vector<std::string>& controller_outputs) {
   std::vector<std::string> c = {"t"};
   std::vector<std::string> groups = {"q_d", "q", "q_m", "e", "u", "deflection", "qdot", "q_mdot"};
   if (mode == SimulationMode::kSampledData) groups.insert(groups.end(), {"q_meas", "q_m_meas", "u_cmd"});
   for (const auto& g : groups)
     for (int i = 0; i < n; ++i) c.push_back(g + std::to_string(i + 1));
   c.insert(c.end(), controller_states.begin(), controller_states.end());
+  c.insert(c.end(), controller_outputs.begin(), controller_outputs.end());
   return c;
 }
 
@@ -558,7 +568,8 @@ SimulationResult Simulate(const Plant& plant, const Controller& controller, cons
   const auto start = Clock::now();
   RunContext c{plant, controller, trajectory, options, observer,
                InitialPlantState(plant, trajectory.At(options.t0), initial)};
-  if (observer) observer->Begin(LogColumns(plant.dof(), options.mode, controller.state_names()));
+  if (observer)
+    observer->Begin(LogColumns(plant.dof(), options.mode, controller.state_names(), controller.output_names()));
   SimulationResult r = sampled ? RunSampled(c) : RunContinuous(c);
   r.wall_seconds = Seconds(Clock::now() - start);
   return r;

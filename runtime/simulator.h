@@ -120,11 +120,14 @@ class SimulationObserver {
   virtual void Progress(double /*t*/) {}
 };
 
-// Log columns, for n joints and the controller's state names:
+// Log columns, for n joints and the controller's state and output names:
 //   t, q_d1.., q1.., q_m1.., e1.. (q_d − q), u1.. (applied), deflection1.. (q_m − q),
 //   qdot1.., q_mdot1.., then in sampled-data mode q_meas1.., q_m_meas1.. (what the
-//   controller saw), u_cmd1.. (before saturation), then the controller states.
-std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vector<std::string>& controller_states);
+//   controller saw), u_cmd1.. (before saturation), then the controller states,
+//   then the controller outputs (Controller::Outputs, from the same
+//   measurements and state as the row's u).
+std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vector<std::string>& controller_states,
+                                    const std::vector<std::string>& controller_outputs);
 
 // Runs the closed loop of `plant` and `controller` tracking `trajectory` from
 // options.t0 to options.t_final.
