@@ -29,14 +29,29 @@
 
 namespace rlfj::testing {
 
-// A fresh, empty temporary folder for one test.
-inline std::string TempDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / fmt::format("rlfj_identify_{}_{}", name, static_cast<long>(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+// A fresh, empty temporary folder for one test, removed with its contents
+// when the object goes out of scope (also when the test fails).
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_((std::filesystem::temp_directory_path() /
+               fmt::format("rlfj_identify_{}_{}", name, static_cast<long>(::getpid())))
+                  .string()) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;  // a destructor must not throw; nothing to do if removal fails
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
 
 // Simulates `s` (its options as given, after the caller's edits) into a CSV
 // log at `path`; returns the simulator's result.

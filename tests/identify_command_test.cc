@@ -17,7 +17,8 @@ namespace {
 
 // Runs a shell command; returns its exit code and its stderr in *err.
 int RunCommand(const std::string& command, std::string* err = nullptr) {
-  const std::string err_file = testing::TempDir("identify_cmd_err") + "/stderr";
+  const testing::TempDir tmp("identify_cmd_err");
+  const std::string err_file = tmp.path() + "/stderr";
   const int status = std::system((command + " > /dev/null 2> " + err_file).c_str());
   if (err) {
     std::ifstream in(err_file);
@@ -29,7 +30,8 @@ int RunCommand(const std::string& command, std::string* err = nullptr) {
 }
 
 TEST(IdentifyCommand, IdentifiesTheShippedExcitationScenario) {
-  const std::string dir = testing::TempDir("identify_cmd");
+  const testing::TempDir tmp("identify_cmd");
+  const std::string dir = tmp.path();
   ASSERT_EQ(
       RunCommand(std::string(RLFJ_EXE) + " simulate scenarios/excitation_imi2.yaml --no-plots -o " + dir + "/run"), 0);
   const std::string report = dir + "/run/identification";
@@ -54,7 +56,8 @@ TEST(IdentifyCommand, IdentifiesTheShippedExcitationScenario) {
 }
 
 TEST(IdentifyCommand, BadLogsExitWithTwoAndNameTheLine) {
-  const std::string dir = testing::TempDir("identify_cmd_bad");
+  const testing::TempDir tmp("identify_cmd_bad");
+  const std::string dir = tmp.path();
   {
     std::ofstream log(dir + "/log.csv");
     log << "t,q1,q2,q_m1,q_m2,u1,u2\n";

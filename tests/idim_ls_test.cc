@@ -55,7 +55,8 @@ Scenario ImiExcitation() {
 
 TEST(IdimLs, NoiseFreeImi2ClosedLoopLogIsWithinOnePercent) {
   const Scenario s = ImiExcitation();
-  const std::string log = TempDir("idim_clean") + "/log.csv";
+  const TempDir tmp("idim_clean");
+  const std::string log = tmp.path() + "/log.csv";
   ASSERT_TRUE(SimulateExcitationLog(s, log).ok);
   const Identification id = Identify(*s.robot, log);
   const Eigen::VectorXd truth = Truth(*s.robot, s.plant);
@@ -82,7 +83,8 @@ TEST(IdimLs, QuantisedNoisySampledDataImi2LogIsWithinFivePercent) {
   s.options.measurement.link_noise_std = 1e-4;
   s.options.measurement.motor_noise_std = 1e-4;
   s.options.measurement.noise_seed = 7;
-  const std::string log = TempDir("idim_noisy") + "/log.csv";
+  const TempDir tmp("idim_noisy");
+  const std::string log = tmp.path() + "/log.csv";
   ASSERT_TRUE(SimulateExcitationLog(s, log).ok);
   // The reader picks the measured columns of a sampled-data log.
   const ExperimentLog read = ReadExperimentLog(log, 2);
@@ -129,7 +131,8 @@ mode: continuous
 outputs: {log_rate: 1000}
 )",
                                    "puma_excitation.yaml");
-  const std::string path = TempDir("idim_puma") + "/log.csv";
+  const TempDir tmp("idim_puma");
+  const std::string path = tmp.path() + "/log.csv";
   ASSERT_TRUE(SimulateExcitationLog(s, path).ok);
   const RobotModel& robot = *s.robot;
   const ExperimentLog log = ReadExperimentLog(path, robot.dof);
@@ -174,7 +177,8 @@ TEST(IdimLs, RankDeficientLogNamesTheParametersItCannotIdentify) {
   const RobotModel& robot = FindRobot("imi2");
   const FourierTrajectory q_link1_only(0.6283185307179586,
                                        {{0.0, {0.5, -0.3, 0.2, 0.1}, {0.2, 0.15, -0.1, 0.05}}, {0.0, {}, {}}});
-  const std::string path = TempDir("idim_rank") + "/log.csv";
+  const TempDir tmp("idim_rank");
+  const std::string path = tmp.path() + "/log.csv";
   WriteExactSampleLog(robot, TrueParameters(robot), q_link1_only, 20, 500, path);
   try {
     Identify(robot, path);
@@ -196,7 +200,8 @@ TEST(IdimLs, LinkFrictionIsBoundedBelowByZero) {
   p.theta[4] = -0.05;
   const FourierTrajectory q(0.6283185307179586, {{0.0, {0.5, -0.3, 0.2, 0.1, -0.08}, {0.2, 0.15, -0.1, 0.05, 0.04}},
                                                  {0.3, {0.4, 0.25, -0.15, 0.1, 0.06}, {-0.3, 0.1, 0.12, -0.08, 0.05}}});
-  const std::string path = TempDir("idim_bound") + "/log.csv";
+  const TempDir tmp("idim_bound");
+  const std::string path = tmp.path() + "/log.csv";
   WriteExactSampleLog(robot, p, q, 20, 500, path);
   const Identification id = Identify(robot, path);
   const ParameterLayout& l = id.layout;
@@ -216,7 +221,8 @@ TEST(IdimLs, HuberLossResistsTorqueOutliers) {
   const RobotModel& robot = FindRobot("imi2");
   const FourierTrajectory q(0.6283185307179586, {{0.0, {0.5, -0.3, 0.2, 0.1, -0.08}, {0.2, 0.15, -0.1, 0.05, 0.04}},
                                                  {0.3, {0.4, 0.25, -0.15, 0.1, 0.06}, {-0.3, 0.1, 0.12, -0.08, 0.05}}});
-  const std::string path = TempDir("idim_huber") + "/log.csv";
+  const TempDir tmp("idim_huber");
+  const std::string path = tmp.path() + "/log.csv";
   WriteExactSampleLog(robot, TrueParameters(robot), q, 40, 1000, path);
   ExperimentLog log = ReadExperimentLog(path, robot.dof);
   for (long k = 1000; k < log.samples(); k += 2000)
@@ -235,7 +241,8 @@ TEST(IdimLs, HuberLossResistsTorqueOutliers) {
 TEST(IdimLs, TooFewSamplesIsAnInputError) {
   const RobotModel& robot = FindRobot("imi2");
   const FourierTrajectory q(0.6283185307179586, {{0.0, {0.5}, {0.2}}, {0.3, {0.4}, {-0.3}}});
-  const std::string path = TempDir("idim_few") + "/log.csv";
+  const TempDir tmp("idim_few");
+  const std::string path = tmp.path() + "/log.csv";
   WriteExactSampleLog(robot, TrueParameters(robot), q, 20, 500, path);
   SignalOptions o;
   o.decimation = 400;  // 20 samples

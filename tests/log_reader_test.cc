@@ -34,7 +34,8 @@ std::string Write(const std::string& dir, const std::string& text, const std::st
 
 // The InputError of reading `text`, or a failure.
 InputError ErrorOf(const std::string& text, const LogColumnSpec& spec = {}) {
-  const std::string path = Write(TempDir("log_reader_bad"), text);
+  const TempDir tmp("log_reader_bad");
+  const std::string path = Write(tmp.path(), text);
   try {
     ReadExperimentLog(path, 2, spec);
   } catch (const InputError& e) {
@@ -46,7 +47,8 @@ InputError ErrorOf(const std::string& text, const LogColumnSpec& spec = {}) {
 }
 
 TEST(LogReader, ReadsTheSimulatorStyle) {
-  const std::string path = Write(TempDir("log_reader_ok"), std::string(kHeader) + Rows(50));
+  const TempDir tmp("log_reader_ok");
+  const std::string path = Write(tmp.path(), std::string(kHeader) + Rows(50));
   const ExperimentLog log = ReadExperimentLog(path, 2);
   EXPECT_EQ(log.samples(), 50);
   EXPECT_EQ(log.dof(), 2);
@@ -64,7 +66,8 @@ TEST(LogReader, ReadsTheSimulatorStyle) {
 TEST(LogReader, ReadsBracketStyleAndExplicitListsAndIgnoresOtherColumns) {
   std::string text = "time,pos[0],pos[1],mot_a,mot_b,tau[0],tau[1],note\n";
   for (int k = 0; k < 30; ++k) text += fmt::format("{},{},{},{},{},{},{},x\n", 0.5 * k, k, -k, 2 * k, -2 * k, 3, 4);
-  const std::string path = Write(TempDir("log_reader_styles"), text);
+  const TempDir tmp("log_reader_styles");
+  const std::string path = Write(tmp.path(), text);
   LogColumnSpec spec;
   spec.time = "time";
   spec.q = "pos";
@@ -81,7 +84,8 @@ TEST(LogReader, ReadsBracketStyleAndExplicitListsAndIgnoresOtherColumns) {
 }
 
 TEST(LogReader, PrefersTheMeasuredColumnsAndDetectsTheHoldFromMetaJson) {
-  const std::string dir = TempDir("log_reader_sampled");
+  const TempDir tmp("log_reader_sampled");
+  const std::string dir = tmp.path();
   std::string text = "t,q1,q2,q_m1,q_m2,u1,u2,q_meas1,q_meas2,q_m_meas1,q_m_meas2,u_cmd1,u_cmd2\n";
   for (int k = 0; k < 30; ++k) text += fmt::format("{},1,1,2,2,3,3,10,10,20,20,30,30\n", 0.01 * k);
   const std::string path = Write(dir, text);
@@ -102,7 +106,8 @@ TEST(LogReader, PrefersTheMeasuredColumnsAndDetectsTheHoldFromMetaJson) {
 
 TEST(LogReader, DropsAnIncompleteLastLineAndAShortFinalInterval) {
   std::string text = std::string(kHeader) + Rows(40) + "0.395,1,1,1,1,1,1\n" + "0.41,1,1";
-  const std::string path = Write(TempDir("log_reader_tail"), text);
+  const TempDir tmp("log_reader_tail");
+  const std::string path = Write(tmp.path(), text);
   const ExperimentLog log = ReadExperimentLog(path, 2);
   EXPECT_EQ(log.samples(), 40);
   EXPECT_EQ(log.dropped_trailing_rows, 2);
@@ -158,7 +163,8 @@ TEST(LogReader, TooFewSamplesAndEmptyFilesAreErrors) {
   const InputError few = ErrorOf(std::string(kHeader) + Rows(kMinLogSamples - 1));
   EXPECT_NE(std::string(few.what()).find("too few samples"), std::string::npos) << few.what();
   EXPECT_EQ(ErrorOf("").line(), 1);
-  EXPECT_THROW(ReadExperimentLog(TempDir("log_reader_none") + "/missing.csv", 2), InputError);
+  const TempDir tmp("log_reader_none");
+  EXPECT_THROW(ReadExperimentLog(tmp.path() + "/missing.csv", 2), InputError);
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ using testing::TempDir;
 TEST(OutputError, ConvergesToTheTruthFromAPerturbedStart) {
   Scenario s = LoadScenario("scenarios/excitation_imi2.yaml");
   s.options.t_final = 12;
-  const std::string path = TempDir("output_error") + "/log.csv";
+  const TempDir tmp("output_error");
+  const std::string path = tmp.path() + "/log.csv";
   ASSERT_TRUE(SimulateExcitationLog(s, path).ok);
   const RobotModel& robot = *s.robot;
   const ExperimentLog log = ReadExperimentLog(path, robot.dof);
@@ -61,7 +62,8 @@ TEST(OutputError, ConvergesToTheTruthFromAPerturbedStart) {
 TEST(OutputError, ALogShorterThanOneSegmentIsAnInputError) {
   Scenario s = LoadScenario("scenarios/excitation_imi2.yaml");
   s.options.t_final = 3;
-  const std::string path = TempDir("output_error_short") + "/log.csv";
+  const TempDir tmp("output_error_short");
+  const std::string path = tmp.path() + "/log.csv";
   ASSERT_TRUE(SimulateExcitationLog(s, path).ok);
   const RobotModel& robot = *s.robot;
   const ExperimentLog log = ReadExperimentLog(path, robot.dof);

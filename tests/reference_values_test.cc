@@ -24,7 +24,8 @@ TEST(ReferenceValues, DescriptionValues) {
 }
 
 TEST(ReferenceValues, ThePlantOfTheRunIncludingOverrides) {
-  const std::string dir = TempDir("reference_meta");
+  const TempDir tmp("reference_meta");
+  const std::string dir = tmp.path();
   EXPECT_FALSE(RunFolderReference(FindRobot("imi2"), dir + "/log.csv").has_value());
   std::ofstream(dir + "/meta.json") << R"({"robot": {"name": "imi2"},
     "plant": {"theta": {"t1": 5.68, "t2": 0.43, "t3": 0.1, "t4": 0.8, "t5": 0.1},
@@ -37,7 +38,8 @@ TEST(ReferenceValues, ThePlantOfTheRunIncludingOverrides) {
 }
 
 TEST(ReferenceValues, MismatchedOrBrokenMetaJsonIsAnInputError) {
-  const std::string dir = TempDir("reference_bad");
+  const TempDir tmp("reference_bad");
+  const std::string dir = tmp.path();
   auto key_of = [&](const std::string& text) {
     std::ofstream(dir + "/meta.json") << text;
     try {

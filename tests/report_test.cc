@@ -107,7 +107,8 @@ TEST(Report, MarkdownTablesTheSame) {
 
 TEST(Report, WritesAtomicallyAndRefusesANonEmptyFolderWithoutForce) {
   Fixture f;
-  const std::string dir = TempDir("report_write") + "/report";
+  const TempDir tmp("report_write");
+  const std::string dir = tmp.path() + "/report";
   WriteReport(dir, f.in, false);
   EXPECT_TRUE(std::filesystem::exists(dir + "/report.md"));
   std::ifstream in(dir + "/report.json");
