@@ -46,7 +46,7 @@ int Identify(const IdentifyOptions& o) {
   if (o.method == "output-error") in.idim = &idim;
   in.reference = RunFolderReference(robot, o.log);
   if (!in.reference) in.reference = DescriptionReference(robot);
-  in.adaptive = ReadAdaptiveEstimates(log);
+  in.adaptive = ReadAdaptiveEstimates(log, robot.num_base_params);
   in.command = o.command;
   WriteReport(o.out, in, o.force);
 

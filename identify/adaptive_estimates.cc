@@ -7,9 +7,8 @@
 namespace rlfj::identify {
 namespace {
 
-// The last values of the 3n columns of `prefix`, or false.
-bool LastValues(const ExperimentLog& log, const std::string& prefix, Eigen::VectorXd* v) {
-  const int count = 3 * log.dof();
+// The last values of the `count` columns of `prefix`, or false.
+bool LastValues(const ExperimentLog& log, const std::string& prefix, int count, Eigen::VectorXd* v) {
   const std::vector<std::string> names = ResolveJointColumns(log.columns, prefix, count);
   if (names.empty()) return false;
   v->resize(count);
@@ -24,8 +23,9 @@ bool LastValues(const ExperimentLog& log, const std::string& prefix, Eigen::Vect
 
 }  // namespace
 
-AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log) {
-  const int n = log.dof();
+AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_params) {
+  const int n = log.dof(), p = num_base_params;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   AdaptiveEstimates a;
   // The last line may be a row the reader dropped (rlfj simulate's t_final
   // after a shorter interval): take its own time.
@@ -33,20 +33,24 @@ AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log) {
       static_cast<size_t>(std::find(log.columns.begin(), log.columns.end(), log.time_column) - log.columns.begin());
   a.t = t_col < log.last_row.size() ? log.last_row[t_col] : log.t.back();
   Eigen::VectorXd v;
-  if ((a.has_theta_L = LastValues(log, "theta_L_hat", &v))) {
+  if ((a.has_theta_L = LastValues(log, "theta_L_hat", 3 * n, &v))) {
     a.J_L.resize(n), a.B_L.resize(n), a.K_m_L.resize(n);
     for (int i = 0; i < n; ++i) a.J_L[i] = v[3 * i], a.B_L[i] = v[3 * i + 1], a.K_m_L[i] = v[3 * i + 2];
   }
-  if ((a.has_theta_f = LastValues(log, "theta_f_hat", &v))) {
+  if ((a.has_theta_f = LastValues(log, "theta_f_hat", 3 * n, &v))) {
     a.J_f.resize(n), a.B_f.resize(n), a.K_m_f.resize(n);
     for (int i = 0; i < n; ++i) {
       const double inv_J = v[3 * i + 2];
       const bool ok = inv_J > 0;
-      const double nan = std::numeric_limits<double>::quiet_NaN();
       a.J_f[i] = ok ? 1 / inv_J : nan;
       a.B_f[i] = ok ? v[3 * i] / inv_J : nan;
       a.K_m_f[i] = ok ? v[3 * i + 1] / inv_J : nan;
     }
+  }
+  if ((a.has_Phi_v = p > 0 && LastValues(log, "Phi_v_hat", n * p, &v))) {
+    a.Phi_v = Eigen::Map<const Eigen::MatrixXd>(v.data(), p, n);
+    a.theta_b.resize(p, n);
+    for (int i = 0; i < n; ++i) a.theta_b.col(i) = (a.has_theta_L ? a.K_m_L[i] : nan) * a.Phi_v.col(i);
   }
   return a;
 }

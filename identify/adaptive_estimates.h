@@ -7,27 +7,33 @@
 
 namespace rlfj::identify {
 
-// The adaptive PSFB controller's final estimates of the actuator parameters,
-// read from the last line of a log that has its states, mapped back to J, B,
-// K_m per joint:
+// The adaptive PSFB controller's final estimates, read from the last line of
+// a log that has them, mapped back to physical parameters:
 //   θ̂_L = (Ĵ_i, B̂_i, K̂_mi) (eq. 61), states theta_L_hat[3i..3i+2]: directly;
 //   θ̂_f = (B_i/J_i, K_mi/J_i, 1/J_i) (eq. 73), states theta_f_hat[3i..3i+2]:
-//         J = 1/θ̂_f3, B = θ̂_f1/θ̂_f3, K_m = θ̂_f2/θ̂_f3 (NaN when θ̂_f3 <= 0).
-// The link-parameter estimate Φ̂_v = Φ̂_v(0) + Γ (Y_dxᵀ e + w) (Remark 2) is
-// not a state (w is) and needs the gains and the desired trajectory, so θ_b
-// is not reconstructed from a log.
+//         J = 1/θ̂_f3, B = θ̂_f1/θ̂_f3, K_m = θ̂_f2/θ̂_f3 (NaN when θ̂_f3 <= 0);
+//   Φ̂_v = K_mx⁻¹ θ_x (eq. 20), n blocks of p, each an estimate of θ_b/K_mi:
+//         the controller output Phi_v_hat[0..np-1] that `rlfj simulate` logs
+//         (Φ̂_v(0) + Γ (Y_dxᵀ e + w), Remark 2: not a state). Block i gives
+//         its own estimate of θ_b, K̂_mi Φ̂_v,i, with the controller's own
+//         K̂_mi from θ̂_L (NaN without θ̂_L); the n estimates of the same θ_b
+//         are separate and need not agree.
 struct AdaptiveEstimates {
   double t = 0;  // time of the last line
   bool has_theta_L = false;
   Eigen::VectorXd J_L, B_L, K_m_L;
   bool has_theta_f = false;
   Eigen::VectorXd J_f, B_f, K_m_f;
+  bool has_Phi_v = false;
+  Eigen::MatrixXd Phi_v;    // p × n: column i is the block of joint i
+  Eigen::MatrixXd theta_b;  // p × n: column i is K̂_mi Φ̂_v,i
 };
 
-// Looks for theta_L_hat[0..3n-1] and theta_f_hat[0..3n-1] (or
-// theta_L_hat1..3n) in the log's header; a block is absent when any of its
-// columns is missing or its last value is not finite.
-AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log);
+// Looks for theta_L_hat[0..3n-1], theta_f_hat[0..3n-1] and
+// Phi_v_hat[0..n·p-1] (or the styles PREFIX1..) in the log's header, p =
+// num_base_params; a block is absent when any of its columns is missing or
+// its last value is not finite.
+AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_params);
 
 }  // namespace rlfj::identify
 

@@ -43,6 +43,18 @@ double Reference(const ReportInput& in, int j) {
   return in.reference ? in.reference->x[j] : std::numeric_limits<double>::quiet_NaN();
 }
 
+// The estimate of θ_b entry j from block i of Φ̂_v (K̂_mi Φ̂_v,i); NaN for
+// J, B, K_m entries.
+double AdaptiveThetaB(const ReportInput& in, int j, int i) {
+  return j < in.result->layout.num_base ? in.adaptive.theta_b(j, i) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The reference of Φ_v entry (j, i) = θ_b,j / K_mi (eq. 20).
+double ReferencePhiV(const ReportInput& in, int j, int i) {
+  const ParameterLayout& l = in.result->layout;
+  return Reference(in, j) / Reference(in, l.num_base + 2 * l.dof + i);
+}
+
 Json IdentificationJson(const Identification& id) {
   Json residuals = Json::object();
   for (size_t e = 0; e < id.residual_rms.size(); ++e) residuals[id.residual_names[e]] = id.residual_rms[e];
@@ -91,12 +103,28 @@ Json ReportJson(const ReportInput& in) {
   j["identification"] = IdentificationJson(id);
   if (in.idim) j["idim_ls"] = IdentificationJson(*in.idim);
   j["reference"] = in.reference ? Json(in.reference->source) : Json(nullptr);
+  const ParameterLayout& l = id.layout;
   j["adaptive"] = {{"theta_L_hat", in.adaptive.has_theta_L},
                    {"theta_f_hat", in.adaptive.has_theta_f},
-                   {"t", in.adaptive.t},
-                   {"note", "Phi_v_hat is not a controller state; theta_b is not reconstructed from the log"}};
+                   {"Phi_v_hat", in.adaptive.has_Phi_v},
+                   {"t", in.adaptive.t}};
+  if (in.adaptive.has_Phi_v) {
+    j["adaptive"]["note"] =
+        "theta_b estimate of block i = K_m_i (from theta_L_hat) * Phi_v_hat block i; Phi_v reference = theta_b / K_m_i";
+    Json phi = Json::array();
+    for (int i = 0; i < l.dof; ++i)
+      for (int b = 0; b < l.num_base; ++b) {
+        const double ref = ReferencePhiV(in, b, i);
+        phi.push_back({{"name", fmt::format("Phi_v_hat[{}]", i * l.num_base + b)},
+                       {"block", i + 1},
+                       {"parameter", l.names[static_cast<size_t>(b)]},
+                       {"value", in.adaptive.Phi_v(b, i)},
+                       {"reference", Number(ref)},
+                       {"relative_error", Number(RelativeError(in.adaptive.Phi_v(b, i), ref))}});
+      }
+    j["adaptive"]["Phi_v"] = phi;
+  }
   Json params = Json::array();
-  const ParameterLayout& l = id.layout;
   for (int k = 0; k < l.size(); ++k) {
     const double ref = Reference(in, k);
     Json p = {{"name", l.names[static_cast<size_t>(k)]},
@@ -114,6 +142,14 @@ Json ReportJson(const ReportInput& in) {
         p[key] = Number(a);
         p[key + "_relative_error"] = Number(RelativeError(a, ref));
       }
+    }
+    if (in.adaptive.has_Phi_v && k < l.num_base) {
+      Json blocks = Json::array();
+      for (int i = 0; i < l.dof; ++i) {
+        const double a = AdaptiveThetaB(in, k, i);
+        blocks.push_back({{"block", i + 1}, {"value", Number(a)}, {"relative_error", Number(RelativeError(a, ref))}});
+      }
+      p["adaptive_Phi_v"] = blocks;
     }
     params.push_back(p);
   }
@@ -168,13 +204,16 @@ std::string ReportMarkdown(const ReportInput& in) {
 
   md += "## Parameters\n\n";
   md += in.reference ? fmt::format("Reference: {}.\n\n", in.reference->source) : "No reference values.\n\n";
-  const bool adaptive = in.adaptive.has_theta_L || in.adaptive.has_theta_f;
+  const bool adaptive = in.adaptive.has_theta_L || in.adaptive.has_theta_f || in.adaptive.has_Phi_v;
+  const int phi_blocks = in.adaptive.has_Phi_v ? l.dof : 0;
   md += "| parameter | in θ | identified | σ | reference | error |";
   if (in.idim) md += " IDIM-LS |";
+  for (int i = 0; i < phi_blocks; ++i) md += fmt::format(" adaptive K̂_m{0} Φ̂_v,{0} | error |", i + 1);
   if (in.adaptive.has_theta_L) md += " adaptive θ̂_L | error |";
   if (in.adaptive.has_theta_f) md += " adaptive θ̂_f | error |";
   md += "\n|---|---|---|---|---|---|";
   if (in.idim) md += "---|";
+  for (int i = 0; i < phi_blocks; ++i) md += "---|---|";
   if (in.adaptive.has_theta_L) md += "---|---|";
   if (in.adaptive.has_theta_f) md += "---|---|";
   md += "\n";
@@ -185,6 +224,10 @@ std::string ReportMarkdown(const ReportInput& in) {
                       id.at_bound[static_cast<size_t>(k)] ? " (at bound)" : "", Sigma(id.std_dev[k]), Num(ref),
                       Percent(RelativeError(id.value[k], ref)));
     if (in.idim) md += fmt::format(" {} |", Num(in.idim->value[k]));
+    for (int i = 0; i < phi_blocks; ++i) {
+      const double a = AdaptiveThetaB(in, k, i);
+      md += k < l.num_base ? fmt::format(" {} | {} |", Num(a), Percent(RelativeError(a, ref))) : " | |";
+    }
     for (const bool from_f : {false, true}) {
       if (!(from_f ? in.adaptive.has_theta_f : in.adaptive.has_theta_L)) continue;
       const double a = Adaptive(in, k, from_f);
@@ -194,11 +237,21 @@ std::string ReportMarkdown(const ReportInput& in) {
   }
   if (adaptive)
     md += fmt::format(
-        "\nAdaptive estimates: the PSFB controller's states at t = {:.6g} s, mapped back (θ̂_L = (J, B, K_m) "
-        "directly; θ̂_f = (B/J, K_m/J, 1/J): J = 1/θ̂_f3, B = θ̂_f1/θ̂_f3, K_m = θ̂_f2/θ̂_f3). Φ̂_v is not a "
-        "state, so θ_b is not reconstructed. The update laws only drive the tracking error to zero; the "
-        "estimates converge to the truth only under persistent excitation of their regressors.\n",
+        "\nAdaptive estimates: the PSFB controller's values at t = {:.6g} s, mapped back (θ̂_L = (J, B, K_m) "
+        "directly; θ̂_f = (B/J, K_m/J, 1/J): J = 1/θ̂_f3, B = θ̂_f1/θ̂_f3, K_m = θ̂_f2/θ̂_f3; Φ̂_v = K_mx⁻¹ θ_x "
+        "(eq. 20): block i estimates θ_b/K_mi, so K̂_mi Φ̂_v,i with K̂_mi from θ̂_L is block i's own estimate of "
+        "θ_b). The update laws only drive the tracking error to zero; the estimates converge to the truth only "
+        "under persistent excitation of their regressors.\n",
         in.adaptive.t);
+  if (in.adaptive.has_Phi_v) {
+    md += "\n| Φ̂_v entry | block | of | value | reference θ_b/K_mi | error |\n|---|---|---|---|---|---|\n";
+    for (int i = 0; i < l.dof; ++i)
+      for (int b = 0; b < l.num_base; ++b) {
+        const double v = in.adaptive.Phi_v(b, i), ref = ReferencePhiV(in, b, i);
+        md += fmt::format("| Phi_v_hat[{}] | {} | {} | {} | {} | {} |\n", i * l.num_base + b, i + 1,
+                          l.names[static_cast<size_t>(b)], Num(v), Num(ref), Percent(RelativeError(v, ref)));
+      }
+  }
   return md;
 }
 

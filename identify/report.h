@@ -31,9 +31,10 @@ struct ReportInput {
 // report.json: log and signal-processing summary, method and solver, the
 // condition number, the M(q) > 0 check, residuals, and per parameter the
 // identified value, its standard deviation, the reference value and the
-// relative error (null when the reference is 0), and for J, B, K_m the
-// adaptive controller's final estimates (from θ̂_L and from θ̂_f) with their
-// relative errors.
+// relative error (null when the reference is 0), and the adaptive
+// controller's final estimates with their relative errors: for J, B, K_m from
+// θ̂_L and from θ̂_f, for θ_b one per block of Φ̂_v (K̂_mi Φ̂_v,i); and Φ̂_v
+// itself next to θ_b/K_mi.
 nlohmann::json ReportJson(const ReportInput& in);
 
 // report.md: the same as tables.

@@ -5,7 +5,9 @@
 
 #include <cmath>
 
+#include "excitation_logs.h"
 #include "runtime/psfb_gains.h"
+#include "runtime/scenario.h"
 
 namespace rlfj::identify {
 namespace {
@@ -33,7 +35,8 @@ ExperimentLog LogWithEstimates(const std::vector<double>& theta_L, const std::ve
 TEST(AdaptiveEstimates, MapsThetaLAndThetaFBackToJBKm) {
   const RobotModel& robot = FindRobot("imi2");
   const PsfbTruth truth = TruePsfbParameters(robot);
-  const AdaptiveEstimates a = ReadAdaptiveEstimates(LogWithEstimates(truth.theta_L, truth.theta_f));
+  const AdaptiveEstimates a =
+      ReadAdaptiveEstimates(LogWithEstimates(truth.theta_L, truth.theta_f), robot.num_base_params);
   ASSERT_TRUE(a.has_theta_L);
   ASSERT_TRUE(a.has_theta_f);
   EXPECT_EQ(a.t, 2.5);
@@ -48,11 +51,11 @@ TEST(AdaptiveEstimates, MapsThetaLAndThetaFBackToJBKm) {
 }
 
 TEST(AdaptiveEstimates, AbsentOrUnusableBlocks) {
-  const AdaptiveEstimates none = ReadAdaptiveEstimates(LogWithEstimates({}, {}));
+  const AdaptiveEstimates none = ReadAdaptiveEstimates(LogWithEstimates({}, {}), 5);
   EXPECT_FALSE(none.has_theta_L);
   EXPECT_FALSE(none.has_theta_f);
   // θ̂_L incomplete (5 of 6), θ̂_f with a non-positive estimate of 1/J2.
-  const AdaptiveEstimates a = ReadAdaptiveEstimates(LogWithEstimates({1, 2, 3, 4, 5}, {0.5, 60, 0.4, 4, 90, -1}));
+  const AdaptiveEstimates a = ReadAdaptiveEstimates(LogWithEstimates({1, 2, 3, 4, 5}, {0.5, 60, 0.4, 4, 90, -1}), 5);
   EXPECT_FALSE(a.has_theta_L);
   ASSERT_TRUE(a.has_theta_f);
   EXPECT_DOUBLE_EQ(a.J_f[0], 2.5);
@@ -61,7 +64,69 @@ TEST(AdaptiveEstimates, AbsentOrUnusableBlocks) {
   EXPECT_TRUE(std::isnan(a.J_f[1]));
   ExperimentLog nan = LogWithEstimates({1, 2, 3, 4, 5, 6}, {});
   nan.last_row.back() = std::nan("");
-  EXPECT_FALSE(ReadAdaptiveEstimates(nan).has_theta_L);
+  EXPECT_FALSE(ReadAdaptiveEstimates(nan, 5).has_theta_L);
+}
+
+// End to end through the simulator's log: the emk controller (estimates fixed
+// at the truth, adaptation gains zero) logs Φ̂_v, θ̂_L, θ̂_f; mapped back they
+// must be the description's θ_b, J, B, K_m (robots/imi2.yaml through the
+// generated base-parameter map, not through runtime/psfb_gains), to the 15
+// significant digits of the log.
+TEST(AdaptiveEstimates, EmkRunMapsBackToTheDescriptionsParameters) {
+  Scenario s = LoadScenario("scenarios/paper_imi2_tuned_emk.yaml");
+  s.options.t_final = 0.5;
+  const testing::TempDir tmp("adaptive_emk");
+  const std::string path = tmp.path() + "/log.csv";
+  ASSERT_TRUE(testing::SimulateExcitationLog(s, path).ok);
+  const RobotModel& robot = *s.robot;
+  const int n = robot.dof, p = robot.num_base_params;
+  const AdaptiveEstimates a = ReadAdaptiveEstimates(ReadExperimentLog(path, n), p);
+  ASSERT_TRUE(a.has_theta_L && a.has_theta_f && a.has_Phi_v);
+  EXPECT_DOUBLE_EQ(a.t, 0.5);
+  std::vector<double> theta_b(static_cast<size_t>(p));
+  robot.f.base_parameters(robot.theta_true.data(), theta_b.data());
+  ASSERT_EQ(a.Phi_v.rows(), p);
+  ASSERT_EQ(a.Phi_v.cols(), n);
+  const double tol = 1e-13;  // relative: two rounded 15-digit values per product
+  for (int i = 0; i < n; ++i) {
+    const size_t si = static_cast<size_t>(i);
+    EXPECT_NEAR(a.J_L[i], robot.J[si], tol * robot.J[si]);
+    EXPECT_NEAR(a.B_L[i], robot.B[si], tol * robot.B[si]);
+    EXPECT_NEAR(a.K_m_L[i], robot.K_m[si], tol * robot.K_m[si]);
+    EXPECT_NEAR(a.J_f[i], robot.J[si], tol * robot.J[si]);
+    EXPECT_NEAR(a.B_f[i], robot.B[si], tol * robot.B[si]);
+    EXPECT_NEAR(a.K_m_f[i], robot.K_m[si], tol * robot.K_m[si]);
+    for (int j = 0; j < p; ++j) {
+      const double truth = theta_b[static_cast<size_t>(j)];
+      EXPECT_NEAR(a.theta_b(j, i), truth, tol * std::abs(truth)) << "block " << i << ", b" << j + 1;
+      EXPECT_NEAR(a.Phi_v(j, i), truth / robot.K_m[si], tol * std::abs(truth / robot.K_m[si]));
+    }
+  }
+}
+
+// Without θ̂_L there is no K̂_m to scale Φ̂_v by; with it, block i is scaled
+// by its own joint's K̂_mi.
+TEST(AdaptiveEstimates, ThetaBFromPhiVUsesEachBlocksOwnKmEstimate) {
+  auto with_phi = [](ExperimentLog log) {
+    for (int k = 0; k < 4; ++k) {
+      log.columns.push_back("Phi_v_hat[" + std::to_string(k) + "]");
+      log.last_row.push_back(k + 1);
+    }
+    return log;
+  };
+  const ExperimentLog log = with_phi(LogWithEstimates({1, 2, 10, 3, 4, 20}, {}));
+  const AdaptiveEstimates a = ReadAdaptiveEstimates(log, 2);
+  ASSERT_TRUE(a.has_Phi_v);
+  EXPECT_EQ(a.theta_b(0, 0), 10);  // K̂_m1 = 10 × Φ̂_v[0] = 1
+  EXPECT_EQ(a.theta_b(1, 0), 20);
+  EXPECT_EQ(a.theta_b(0, 1), 60);  // K̂_m2 = 20 × Φ̂_v[2] = 3
+  EXPECT_EQ(a.theta_b(1, 1), 80);
+  EXPECT_FALSE(ReadAdaptiveEstimates(log, 3).has_Phi_v);  // 6 columns needed
+  const AdaptiveEstimates b = ReadAdaptiveEstimates(with_phi(LogWithEstimates({}, {})), 2);
+  ASSERT_TRUE(b.has_Phi_v);
+  EXPECT_FALSE(b.has_theta_L);
+  EXPECT_TRUE(std::isnan(b.theta_b(0, 0)));
+  EXPECT_EQ(b.Phi_v(1, 1), 4);
 }
 
 }  // namespace

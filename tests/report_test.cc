@@ -17,7 +17,8 @@ namespace {
 using testing::TempDir;
 
 // A report of imi2 with made-up identified values (truth × 1.01) and an
-// adaptive log whose θ̂_L is the truth × 0.9 and θ̂_f the truth.
+// adaptive log whose θ̂_L is the truth × 0.9, θ̂_f the truth and Φ̂_v the
+// truth × 1.1 (so K̂_mi Φ̂_v,i = 0.99 θ_b).
 struct Fixture {
   Fixture() : robot(FindRobot("imi2")) {
     log.file = "run/log.csv";
@@ -36,6 +37,10 @@ struct Fixture {
     for (int k = 0; k < 6; ++k) {
       log.columns.push_back("theta_f_hat[" + std::to_string(k) + "]");
       log.last_row.push_back(truth.theta_f[static_cast<size_t>(k)]);
+    }
+    for (int k = 0; k < 10; ++k) {
+      log.columns.push_back("Phi_v_hat[" + std::to_string(k) + "]");
+      log.last_row.push_back(1.1 * truth.Phi_v[static_cast<size_t>(k)]);
     }
     signals.file = log.file;
     signals.sample_rate_hz = 2;
@@ -57,7 +62,7 @@ struct Fixture {
     in.signals = &signals;
     in.result = &id;
     in.reference = reference;
-    in.adaptive = ReadAdaptiveEstimates(log);
+    in.adaptive = ReadAdaptiveEstimates(log, robot.num_base_params);
     in.command = "rlfj identify run/log.csv --robot imi2";
   }
   const RobotModel& robot;
@@ -80,7 +85,21 @@ TEST(Report, JsonHasValuesReferencesRelativeErrorsAndAdaptiveEstimates) {
   EXPECT_EQ(b1["expression"], "t1");
   EXPECT_DOUBLE_EQ(b1["reference"].get<double>(), 5.68);
   EXPECT_NEAR(b1["relative_error"].get<double>(), 0.01, 1e-12);
-  EXPECT_FALSE(b1.contains("adaptive_theta_L"));  // Φ̂_v is not a state
+  EXPECT_FALSE(b1.contains("adaptive_theta_L"));  // θ_b comes from Φ̂_v
+  ASSERT_EQ(b1["adaptive_Phi_v"].size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(b1["adaptive_Phi_v"][i]["block"], i + 1);
+    EXPECT_NEAR(b1["adaptive_Phi_v"][i]["value"].get<double>(), 0.99 * 5.68, 1e-12);
+    EXPECT_NEAR(b1["adaptive_Phi_v"][i]["relative_error"].get<double>(), -0.01, 1e-12);
+  }
+  // Φ̂_v[7] is block 2's estimate of b3/K_m2 = 0.1/18.
+  const nlohmann::json& phi7 = j["adaptive"]["Phi_v"][7];
+  EXPECT_EQ(phi7["name"], "Phi_v_hat[7]");
+  EXPECT_EQ(phi7["block"], 2);
+  EXPECT_EQ(phi7["parameter"], "b3");
+  EXPECT_NEAR(phi7["reference"].get<double>(), 0.1 / 18, 1e-15);
+  EXPECT_NEAR(phi7["relative_error"].get<double>(), 0.1, 1e-12);
+  EXPECT_FALSE(j["parameters"][5].contains("adaptive_Phi_v"));  // J1
   EXPECT_TRUE(j["parameters"][4]["at_bound"].get<bool>());
   const nlohmann::json& K_m2 = j["parameters"][10];
   EXPECT_EQ(K_m2["name"], "K_m2");
@@ -96,7 +115,12 @@ TEST(Report, MarkdownTablesTheSame) {
   const std::string md = ReportMarkdown(f.in);
   EXPECT_NE(md.find("# Identification of imi2 (idim-ls)"), std::string::npos);
   EXPECT_NE(md.find("| b5 | t5 | 0.101 (at bound) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| K_m2 |  | 18.18 | 0.001 | 18 | +1 % | 16.2 | -10 % | 18 | +0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| K_m2 |  | 18.18 | 0.001 | 18 | +1 % | | | | | 16.2 | -10 % | 18 | +0 % |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| b1 | t1 | 5.7368 | 0.001 | 5.68 | +1 % | 5.6232 | -1 % | 5.6232 | -1 % | | | | |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| Phi_v_hat[7] | 2 | b3 | 0.00611111 | 0.00555556 | +10 % |"), std::string::npos) << md;
   EXPECT_NE(md.find("persistent excitation"), std::string::npos);
   f.in.adaptive = {};
   f.in.reference.reset();
