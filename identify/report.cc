@@ -22,7 +22,8 @@ double RelativeError(double value, double reference) {
 
 Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-std::string Num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "—"; }
+// −0 (a zero estimate times a negative one) is shown as 0.
+std::string Num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v == 0 ? 0.0 : v) : "—"; }
 std::string Sigma(double v) { return std::isfinite(v) ? fmt::format("{:.3g}", v) : "—"; }
 std::string Percent(double v) { return std::isfinite(v) ? fmt::format("{:+.3g} %", 100 * v) : "—"; }
 

@@ -122,6 +122,8 @@ TEST(Report, MarkdownTablesTheSame) {
       << md;
   EXPECT_NE(md.find("| Phi_v_hat[7] | 2 | b3 | 0.00611111 | 0.00555556 | +10 % |"), std::string::npos) << md;
   EXPECT_NE(md.find("persistent excitation"), std::string::npos);
+  f.in.adaptive.theta_b(0, 0) = -0.0;  // K̂_m1 < 0 times Φ̂_v = 0
+  EXPECT_NE(ReportMarkdown(f.in).find("| b1 | t1 | 5.7368 | 0.001 | 5.68 | +1 % | 0 | -100 % |"), std::string::npos);
   f.in.adaptive = {};
   f.in.reference.reset();
   const std::string plain = ReportMarkdown(f.in);
