@@ -28,6 +28,17 @@ if(RLFJ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                       -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen chooses its heap scheme by a macro: with glibc on LP64 it relies on
+  # malloc's 16-byte alignment (EIGEN_MALLOC_ALREADY_ALIGNED 1: plain malloc and
+  # free), but not when __SANITIZE_ADDRESS__ is defined (then it over-allocates
+  # and frees the stored original pointer). Debian's Ceres::ceres is the static
+  # libceres.a, built without ASan; its Eigen template instantiations and ours
+  # are merged by the linker, so e.g. libceres' BDCSVD (ceres::Covariance)
+  # called our JacobiSVD<MatrixXd>::allocate and freed its offset pointer with
+  # plain free(): "attempting free on address which was not malloc()-ed".
+  # Use libceres' setting everywhere: it adds no assumption, since libceres'
+  # own malloc calls already go to ASan's allocator (16-byte aligned on x86-64).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(PkgConfig REQUIRED)
