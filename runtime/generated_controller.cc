@@ -1,5 +1,6 @@
 #include "runtime/generated_controller.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace rlfj {
@@ -20,6 +21,26 @@ GeneratedController::GeneratedController(const RobotModel& robot, std::string_vi
     throw std::invalid_argument(std::string(kind) + " gains: expected " + std::to_string(info_.num_gains) +
                                 " values, got " + std::to_string(gains_.size()));
   cgains_.assign(gains_.begin(), gains_.end());
+  outputs_.push_back(GeneratedControllerInfo::Find(info_.intermediate_blocks, "Phi_v_hat"));
+  if (info_.kind == "ofb") outputs_.push_back(GeneratedControllerInfo::Find(info_.intermediate_blocks, "x1_hat"));
+}
+
+std::vector<std::string> GeneratedController::output_names() const {
+  std::vector<std::string> names;
+  for (const BlockInfo& b : outputs_) {
+    const auto first = info_.intermediate_names.begin() + b.offset;
+    names.insert(names.end(), first, first + b.size());
+  }
+  return names;
+}
+
+ControllerStatus GeneratedController::Outputs(double, const TrajectoryJet<double>& qd, const double* q,
+                                              const double* q_m, const double* x, double* out) const {
+  std::vector<double> all(static_cast<size_t>(info_.num_intermediates));
+  const ControllerStatus s = Intermediates(qd, q, q_m, x, all.data());
+  if (!s.ok) return s;
+  for (const BlockInfo& b : outputs_) out = std::copy_n(all.begin() + b.offset, b.size(), out);
+  return s;
 }
 
 void GeneratedController::InitialState(double, const TrajectoryJet<double>& qd, const double* q, const double* q_m,

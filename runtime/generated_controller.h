@@ -24,6 +24,12 @@ class GeneratedController : public Controller {
   int dof() const override { return robot_.dof; }
   int num_states() const override { return info_.num_states; }
   std::vector<std::string> state_names() const override { return info_.state_names; }
+  // Logged after the states: the link-parameter estimate Phi_v_hat (n·p), Φ̂_v
+  // = Φ̂_v(0) + Γ (Y_dxᵀ e + w), which is not a state (w is), and for ofb the
+  // observer's x1_hat (n), x̂1 = ϱ − K_m e.
+  std::vector<std::string> output_names() const override;
+  ControllerStatus Outputs(double t, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
+                           const double* x, double* out) const override;
   void InitialState(double t0, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
                     double* x) const override;
   ControllerStatus Evaluate(double t, const TrajectoryJet<double>& qd, const double* q, const double* q_m,
@@ -45,6 +51,7 @@ class GeneratedController : public Controller {
   std::vector<double> gains_;
   std::vector<std::complex<double>> cgains_;
   std::string name_;
+  std::vector<BlockInfo> outputs_;  // the logged intermediate blocks
 };
 
 // Flattens a jet as the generated code expects it: jet[k*n + i].
