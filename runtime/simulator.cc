@@ -53,7 +53,7 @@ class ClosedLoop {
   // the reason kept in error().
   int Rhs(double t, const double* X, double* X_dot) {
     if (stalled_) return -1;
-    trajectory_.Evaluate(t, &jet_);
+    if (UsesTrajectory()) trajectory_.Evaluate(t, &jet_);
     if (!Field(t, jet_, X, X_dot, &u_, &xc_dot_)) return 1;
     for (int i = 0; i < size(); ++i)
       if (!std::isfinite(X_dot[i])) {
@@ -67,8 +67,10 @@ class ClosedLoop {
   // is evaluated by the holomorphic extensions of the plant, trajectory and
   // controller (no differences are taken).
   int Jacobian(double t, const double* X, SUNMatrix J) {
-    trajectory_.Evaluate(t, &jet_);
-    for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
+    if (UsesTrajectory()) {
+      trajectory_.Evaluate(t, &jet_);
+      for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
+    }
     const int N = size();
     Xc_.assign(X, X + N);
     Xc_dot_.resize(static_cast<size_t>(N));
@@ -104,6 +106,12 @@ class ClosedLoop {
   long complex_evals = 0;
 
  private:
+  // With u and the controller state both held (sampled data, forward Euler
+  // step) the field is the plant's alone and never reads q_d: evaluating the
+  // trajectory's jet (for the chirp: exp, sin, cos and powers up to the fourth
+  // derivative) would cost more than the plant itself.
+  bool UsesTrajectory() const { return !held_ || integrate_controller_; }
+
   void SetError(double t, const std::string& why) { error_ = fmt::format("t = {:.9g} s: {}", t, why); }
 
   bool StatusOk(double t, const ControllerStatus& s) {
