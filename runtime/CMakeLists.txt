@@ -92,4 +92,4 @@ target_link_libraries(rlfj_sim
   PUBLIC rlfj_runtime yaml-cpp
   PRIVATE rlfj_codegen fmt::fmt nlohmann_json::nlohmann_json
           SUNDIALS::cvode_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::nvecserial_shared)
+          SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)

@@ -60,6 +60,12 @@ json OptionsJson(const SimulationOptions& o) {
             {"max_steps", o.max_steps},
             {"integrator", "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian"}};
   if (o.mode == SimulationMode::kSampledData) {
+    if (o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint)
+      j["integrator"] = "CVODE Adams, fixed-point iteration (SUNNonlinSol_FixedPoint), CVodeReInit at each sample";
+    else
+      j["integrator"] =
+          "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian, CVodeReInit at each sample";
+    j["inter_sample_method"] = o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint ? "adams" : "bdf";
     j["sample_rate"] = o.sample_rate;
     j["controller_discretisation"] = o.discretisation == ControllerDiscretisation::kForwardEuler ? "euler" : "exact";
     j["measurement"] = {{"link_counts_per_rev", o.measurement.link_counts_per_rev},

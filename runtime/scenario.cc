@@ -94,6 +94,10 @@ void ReadSampledData(const YamlField& root, size_t n, SimulationOptions* o) {
     o->discretisation = root["controller_discretisation"].AsChoice({"euler", "exact"}) == "euler"
                             ? ControllerDiscretisation::kForwardEuler
                             : ControllerDiscretisation::kExact;
+  if (root["inter_sample_method"].present())
+    o->inter_sample_method = root["inter_sample_method"].AsChoice({"adams", "bdf"}) == "adams"
+                                 ? InterSampleMethod::kAdamsFixedPoint
+                                 : InterSampleMethod::kBdfNewton;
   if (const YamlField m = root["measurement"]; m.present()) {
     m.CheckKeys({"link_counts_per_rev", "motor_counts_per_rev", "link_noise_std", "motor_noise_std", "seed"});
     MeasurementModel& mm = o->measurement;
@@ -129,7 +133,7 @@ void ReadTolerances(const YamlField& f, SimulationOptions* o) {
 Scenario Parse(const YamlField& root, const std::string& text) {
   if (!root.node().IsMap()) root.Fail("expected a mapping at the top level");
   root.CheckKeys({"name", "description", "robot", "controller", "trajectory", "duration", "t0", "mode", "sample_rate",
-                  "controller_discretisation", "measurement", "torque_limit", "initial_state", "tolerances", "plant",
+                  "controller_discretisation", "inter_sample_method", "measurement", "torque_limit", "initial_state", "tolerances", "plant",
                   "outputs"});
   Scenario s;
   s.file = root.file();
@@ -184,7 +188,8 @@ Scenario Parse(const YamlField& root, const std::string& text) {
       root["mode"].present() ? root["mode"].AsChoice({"continuous", "sampled"}) : std::string("continuous");
   o.mode = mode == "sampled" ? SimulationMode::kSampledData : SimulationMode::kContinuous;
   if (o.mode == SimulationMode::kContinuous) {
-    for (const char* k : {"sample_rate", "controller_discretisation", "measurement", "torque_limit"})
+    for (const char* k :
+         {"sample_rate", "controller_discretisation", "inter_sample_method", "measurement", "torque_limit"})
       if (root[k].present()) root[k].Fail("only allowed with 'mode: sampled' (continuous mode has exact measurements)");
   } else {
     ReadSampledData(root, n, &o);

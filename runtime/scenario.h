@@ -32,6 +32,8 @@ namespace rlfj {
 //   mode: continuous                  # or sampled
 //   sample_rate: 2500                 # Hz        } sampled mode only
 //   controller_discretisation: euler  # or exact  }
+//   inter_sample_method: adams        # or bdf     } (InterSampleMethod; bdf for
+//                                     #           }  a field stiff within a period)
 //   measurement:                      #           }
 //     link_counts_per_rev: 20000      #           } (0 = exact)
 //     motor_counts_per_rev: 0         #           }

@@ -5,6 +5,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
 #include <chrono>
@@ -191,17 +192,20 @@ std::string FlagName(int flag) {
   return s;
 }
 
-// One CVODE integrator (BDF, Newton, dense direct solver, complex-step
-// Jacobian) over a ClosedLoop, released on destruction.
+// One CVODE integrator over a ClosedLoop, released on destruction: BDF,
+// Newton, dense direct solver and complex-step Jacobian, or Adams with a
+// fixed-point iteration (InterSampleMethod).
 class Integrator {
  public:
-  Integrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o)
+  Integrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o,
+             InterSampleMethod method)
       : N_(loop->size()), loop_(loop), errors_{"", loop} {
+    const bool newton = method == InterSampleMethod::kBdfNewton;
     try {
       Check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
       y_ = N_VNew_Serial(N_, ctx_);
       for (int i = 0; i < N_; ++i) NV_Ith_S(y_, i) = X0[i];
-      mem_ = CVodeCreate(CV_BDF, ctx_);
+      mem_ = CVodeCreate(newton ? CV_BDF : CV_ADAMS, ctx_);
       if (!mem_) throw std::runtime_error("CVodeCreate failed");
       Check(CVodeSetErrHandlerFn(mem_, ErrHandler, &errors_), "CVodeSetErrHandlerFn");
       Check(CVodeInit(mem_, RhsFn, t0, y_), "CVodeInit");
@@ -213,10 +217,18 @@ class Integrator {
         for (int i = 0; i < N_; ++i) NV_Ith_S(atol_, i) = o.atol[i];
         Check(CVodeSVtolerances(mem_, o.rtol, atol_), "CVodeSVtolerances");
       }
-      A_ = SUNDenseMatrix(N_, N_, ctx_);
-      LS_ = SUNLinSol_Dense(y_, A_, ctx_);
-      Check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
-      Check(CVodeSetJacFn(mem_, JacFn), "CVodeSetJacFn");
+      if (newton) {
+        A_ = SUNDenseMatrix(N_, N_, ctx_);
+        LS_ = SUNLinSol_Dense(y_, A_, ctx_);
+        Check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
+        Check(CVodeSetJacFn(mem_, JacFn), "CVodeSetJacFn");
+      } else {
+        // m = 0: plain fixed-point iteration; Anderson acceleration would add
+        // vector work to every iteration, which usually converges in two.
+        NLS_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
+        if (!NLS_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
+        Check(CVodeSetNonlinearSolver(mem_, NLS_), "CVodeSetNonlinearSolver");
+      }
       Check(CVodeSetMaxNumSteps(mem_, o.max_steps), "CVodeSetMaxNumSteps");
     } catch (...) {
       Release();
@@ -256,7 +268,9 @@ class Integrator {
     long v = 0;
     CVodeGetNumSteps(mem_, &v), s->steps += v;
     CVodeGetNumRhsEvals(mem_, &v), s->rhs_evals += v;
-    CVodeGetNumJacEvals(mem_, &v), s->jac_evals += v;
+    // The Jacobian counter belongs to the linear solver interface; without one
+    // CVODE reports an error (and leaves v) instead of zero.
+    if (LS_) CVodeGetNumJacEvals(mem_, &v), s->jac_evals += v;
     CVodeGetNumErrTestFails(mem_, &v), s->err_test_fails += v;
     CVodeGetNumNonlinSolvIters(mem_, &v), s->nonlin_iters += v;
     CVodeGetNumNonlinSolvConvFails(mem_, &v), s->nonlin_conv_fails += v;
@@ -266,6 +280,7 @@ class Integrator {
  private:
   void Release() {
     if (mem_) CVodeFree(&mem_);
+    if (NLS_) SUNNonlinSolFree(NLS_);
     if (LS_) SUNLinSolFree(LS_);
     if (A_) SUNMatDestroy(A_);
     if (atol_) N_VDestroy(atol_);
@@ -282,6 +297,7 @@ class Integrator {
   N_Vector y_ = nullptr, atol_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver LS_ = nullptr;
+  SUNNonlinearSolver NLS_ = nullptr;
   void* mem_ = nullptr;
   ErrorSink errors_;
 };
@@ -423,7 +439,7 @@ SimulationResult RunContinuous(const RunContext& c) {
   c.controller.InitialState(c.o.t0, jet, X0.data(), X0.data() + 2 * n, x_c.data());
   X0.insert(X0.end(), x_c.begin(), x_c.end());
 
-  Integrator integ(&loop, c.o.t0, X0, c.o);
+  Integrator integ(&loop, c.o.t0, X0, c.o, InterSampleMethod::kBdfNewton);
   integ.SetStopTime(c.o.t_final);
   RowBuilder rows(n, false);
   std::vector<double> u(static_cast<size_t>(n)), xc_dot(static_cast<size_t>(nc));
@@ -489,7 +505,7 @@ SimulationResult RunSampled(const RunContext& c) {
 
   std::vector<double> X0 = c.x_plant0;
   if (exact) X0.insert(X0.end(), x_c.begin(), x_c.end());
-  Integrator integ(&loop, o.t0, X0, o);
+  Integrator integ(&loop, o.t0, X0, o, o.inter_sample_method);
   RowBuilder rows(n, true);
   double* X = integ.state();
 

@@ -39,6 +39,28 @@ enum class ControllerDiscretisation {
   kExact,
 };
 
+// The CVODE method for one sample period of sampled-data mode: the plant
+// with u held (and, for kExact, the controller state with the samples held),
+// integrated after a CVodeReInit at every sample, to the run's rtol/atol.
+enum class InterSampleMethod {
+  // CV_ADAMS with SUNNonlinSol_FixedPoint: no Jacobian, no linear solve. The
+  // default, because every CVodeReInit restarts CVODE at order 1 with a step
+  // fitted to the tolerance, so a period costs what climbing back up the
+  // orders costs; between samples the field is not stiff at the scale of the
+  // period (imi2: spring modes near 10 rad/s against T = 0.4 ms), Adams climbs
+  // in fewer steps than BDF (6.6 instead of 12.6 per period on imi2 at rtol
+  // 1e-10) and a fixed-point iteration costs right-hand sides only, where
+  // Newton needs a complex-step Jacobian and an LU every period. The result
+  // is also closer to a tight-tolerance reference (README "Performance").
+  kAdamsFixedPoint,
+  // CV_BDF, Newton, dense complex-step Jacobian, as in continuous mode: for an
+  // inter-sample field that is stiff at the scale of the period (time
+  // constants far below 1/f_s, such as a fast controller filter integrated
+  // under kExact), where the fixed-point iteration stops converging and Adams
+  // needs steps below the fastest time constant.
+  kBdfNewton,
+};
+
 // Measurement model of sampled-data mode: q̃ = Δ round(q/Δ) + n, Δ = 2π/counts,
 // n ~ N(0, σ²) per sample and joint. Quantisation first (the encoder counts),
 // noise after (electrical noise on the digital value is not physical for an
@@ -71,6 +93,7 @@ struct SimulationOptions {
   // Sampled-data mode only.
   double sample_rate = 2500;  // Hz
   ControllerDiscretisation discretisation = ControllerDiscretisation::kForwardEuler;
+  InterSampleMethod inter_sample_method = InterSampleMethod::kAdamsFixedPoint;
   MeasurementModel measurement;
   std::vector<double> torque_limit;  // |u_i| <= torque_limit[i]; empty: none
 };
@@ -88,7 +111,8 @@ struct InitialState {
 struct IntegratorStats {
   long steps = 0;
   long rhs_evals = 0;            // real closed-loop vector field evaluations by CVODE
-  long jac_evals = 0;            // Jacobian evaluations (each costs one complex evaluation per state)
+  long jac_evals = 0;            // Jacobian evaluations (each costs one complex evaluation per state;
+                                 // none with InterSampleMethod::kAdamsFixedPoint)
   long complex_rhs_evals = 0;    // complex evaluations spent on Jacobians
   long err_test_fails = 0;
   long nonlin_iters = 0;
@@ -136,7 +160,8 @@ std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vecto
 // Sampled-data mode: at each t_k = t0 + k/f_s the controller is evaluated on
 // the quantised, noisy sample; u_k (saturated) is held; the plant (and, for
 // kExact, the controller state with the sample held) is integrated by CVODE
-// to t_k+1 after CVodeReInit at t_k (u jumps there).
+// with options.inter_sample_method to t_k+1 after CVodeReInit at t_k (u
+// jumps there).
 //
 // Stops at the first CVODE failure, controller status error or non-finite
 // value, with result.ok = false and a message naming the time and cause;

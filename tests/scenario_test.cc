@@ -41,6 +41,7 @@ TEST(ScenarioTest, DefaultsAndOverrides) {
   const Scenario s = ParseScenario(std::string(kGood) + R"(mode: sampled
 sample_rate: 1000
 controller_discretisation: exact
+inter_sample_method: bdf
 measurement: {link_counts_per_rev: 4000, motor_noise_std: 1e-4, seed: 3}
 torque_limit: 30
 plant: {theta: {t4: 0.9}, K_m: [160, 20]}
@@ -53,6 +54,7 @@ outputs: {log_rate: 50, steady_state_window: 2, plots: false}
   EXPECT_EQ(s.options.mode, SimulationMode::kSampledData);
   EXPECT_DOUBLE_EQ(s.options.sample_rate, 1000);
   EXPECT_EQ(s.options.discretisation, ControllerDiscretisation::kExact);
+  EXPECT_EQ(s.options.inter_sample_method, InterSampleMethod::kBdfNewton);
   EXPECT_DOUBLE_EQ(s.options.measurement.link_counts_per_rev, 4000);
   EXPECT_DOUBLE_EQ(s.options.measurement.motor_counts_per_rev, 0);  // default: the paper gives no resolver resolution
   EXPECT_DOUBLE_EQ(s.options.measurement.motor_noise_std, 1e-4);
@@ -121,6 +123,10 @@ TEST(ScenarioTest, BadInputNamesFileLineAndKey) {
        "unknown key"},
       {"bad discretisation", g + "mode: sampled\ncontroller_discretisation: tustin\n", 8, "controller_discretisation",
        "expected one of"},
+      {"bad inter-sample method", g + "mode: sampled\ninter_sample_method: rk4\n", 8, "inter_sample_method",
+       "expected one of"},
+      {"inter-sample method in continuous mode", g + "inter_sample_method: adams\n", 7, "inter_sample_method",
+       "only allowed"},
       {"malformed YAML", "robot: imi2\ncontroller: {name: [\n", 3, "", "malformed YAML"},
   };
   for (const BadCase& c : cases) {

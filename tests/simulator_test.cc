@@ -158,7 +158,8 @@ TEST(SimulatorTest, LinearJointSinusoidMatchesClosedForm) {
 // [Φ Γ; 0 1] = exp([A_p B_u; 0 0] T); the controller samples quantised
 // q, q_m; u is saturated; ξ is advanced by forward Euler or exactly
 // (ξ+ = δ + (ξ − δ) e^{−T/τ} for δ held, with q_d constant).
-void CheckSampledLinear(ControllerDiscretisation disc, const Trajectory& traj, double limit) {
+void CheckSampledLinear(ControllerDiscretisation disc, InterSampleMethod method, const Trajectory& traj,
+                        double limit) {
   LinearJoint lj;
   const Plant plant(lj.robot, lj.p);
   const RigidPdController controller(lj.robot, lj.gains);
@@ -166,6 +167,7 @@ void CheckSampledLinear(ControllerDiscretisation disc, const Trajectory& traj, d
   o.mode = SimulationMode::kSampledData;
   o.sample_rate = 500;
   o.discretisation = disc;
+  o.inter_sample_method = method;
   o.measurement.link_counts_per_rev = 2000;
   o.measurement.motor_counts_per_rev = 1000;
   o.torque_limit = {limit};
@@ -222,11 +224,20 @@ void CheckSampledLinear(ControllerDiscretisation disc, const Trajectory& traj, d
 }
 
 TEST(SimulatorTest, SampledLinearEulerMatchesZohRecursion) {
-  CheckSampledLinear(ControllerDiscretisation::kForwardEuler, FourierTrajectory(3.0, {{0.5, {0.4}, {0.0}}}), 8.0);
+  CheckSampledLinear(ControllerDiscretisation::kForwardEuler, InterSampleMethod::kAdamsFixedPoint,
+                     FourierTrajectory(3.0, {{0.5, {0.4}, {0.0}}}), 8.0);
 }
 
 TEST(SimulatorTest, SampledLinearExactMatchesZohRecursion) {
-  CheckSampledLinear(ControllerDiscretisation::kExact, FourierTrajectory(1.0, {{0.5, {}, {}}}), 8.0);
+  CheckSampledLinear(ControllerDiscretisation::kExact, InterSampleMethod::kAdamsFixedPoint,
+                     FourierTrajectory(1.0, {{0.5, {}, {}}}), 8.0);
+}
+
+TEST(SimulatorTest, SampledLinearBdfMatchesZohRecursion) {
+  CheckSampledLinear(ControllerDiscretisation::kForwardEuler, InterSampleMethod::kBdfNewton,
+                     FourierTrajectory(3.0, {{0.5, {0.4}, {0.0}}}), 8.0);
+  CheckSampledLinear(ControllerDiscretisation::kExact, InterSampleMethod::kBdfNewton,
+                     FourierTrajectory(1.0, {{0.5, {}, {}}}), 8.0);
 }
 
 Scenario ShippedRigidPd(double duration) {
@@ -273,6 +284,69 @@ TEST(SimulatorTest, SampledImi2QuantisesAndSaturates) {
       }
     }
   EXPECT_GT(saturated, 0);
+}
+
+// (c) The inter-sample integration on imi2 (nonlinear plant, rigid_pd over the
+// chirp's transient at 2.5 kHz) against a reference with far tighter
+// tolerances (BDF/Newton at rtol = atol = 1e-13): with the default
+// Adams/fixed-point method the logged plant (and, for the exact step,
+// controller) states converge as rtol tightens 1e-8 → 1e-10 → 1e-12, and at
+// the shipped scenarios' rtol 1e-10 they are no further from the reference
+// than BDF/Newton's. Encoders exact: a quantised sample that lands on the
+// other side of a count boundary would change u by a whole count's worth and
+// measure the quantiser, not the integrator.
+void CheckSampledImi2AgainstTightReference(ControllerDiscretisation disc) {
+  const Scenario s0 = ShippedRigidPd(2.0);
+  auto run = [&](InterSampleMethod method, double tol, SimulationResult* result) {
+    Scenario s = s0;
+    SimulationOptions& o = s.options;
+    o.mode = SimulationMode::kSampledData;
+    o.discretisation = disc;
+    o.measurement.link_counts_per_rev = 0;
+    o.inter_sample_method = method;
+    o.rtol = tol;
+    o.atol = {tol};
+    Recorder rec;
+    *result = Simulate(Plant(*s.robot, s.plant), *s.controller, *s.trajectory, s.initial, o, &rec);
+    EXPECT_TRUE(result->ok) << result->message;
+    return rec;
+  };
+  std::vector<std::string> columns = {"q1", "q2", "q_m1", "q_m2", "qdot1", "qdot2", "q_mdot1", "q_mdot2"};
+  if (disc == ControllerDiscretisation::kExact) columns.insert(columns.end(), {"xi1", "xi2"});
+  SimulationResult r;
+  const Recorder ref = run(InterSampleMethod::kBdfNewton, 1e-13, &r);
+  auto difference = [&](const Recorder& rec) {
+    EXPECT_EQ(rec.rows.size(), ref.rows.size());
+    double worst = 0;
+    for (size_t k = 0; k < std::min(rec.rows.size(), ref.rows.size()); ++k)
+      for (const std::string& c : columns)
+        worst = std::max(worst, std::abs(rec.rows[k][rec.Col(c)] - ref.rows[k][ref.Col(c)]));
+    return worst;
+  };
+  double previous = 1e300, adams_at_1e10 = 0;
+  for (double tol : {1e-8, 1e-10, 1e-12}) {
+    const double worst = difference(run(InterSampleMethod::kAdamsFixedPoint, tol, &r));
+    EXPECT_EQ(r.stats.jac_evals, 0) << "the fixed-point iteration needs no Jacobian";
+    EXPECT_EQ(r.stats.lin_setups, 0);
+    ::testing::Test::RecordProperty("adams_max_difference_rtol_" + std::to_string(static_cast<int>(-std::log10(tol))),
+                                    ::testing::PrintToString(worst));
+    EXPECT_LT(worst, previous / 10) << "rtol " << tol;
+    previous = worst;
+    if (tol == 1e-10) adams_at_1e10 = worst;
+  }
+  EXPECT_LT(previous, 1e-8);
+  const double bdf_at_1e10 = difference(run(InterSampleMethod::kBdfNewton, 1e-10, &r));
+  EXPECT_GE(r.stats.jac_evals, r.stats.reinits) << "BDF/Newton forms a Jacobian after every CVodeReInit";
+  ::testing::Test::RecordProperty("bdf_max_difference_rtol_10", ::testing::PrintToString(bdf_at_1e10));
+  EXPECT_LE(adams_at_1e10, bdf_at_1e10);
+}
+
+TEST(SimulatorTest, SampledImi2EulerConvergesToTightReference) {
+  CheckSampledImi2AgainstTightReference(ControllerDiscretisation::kForwardEuler);
+}
+
+TEST(SimulatorTest, SampledImi2ExactConvergesToTightReference) {
+  CheckSampledImi2AgainstTightReference(ControllerDiscretisation::kExact);
 }
 
 TEST(SimulatorTest, MeasurementNoiseIsSeededAndDeterministic) {
