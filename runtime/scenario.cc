@@ -133,8 +133,8 @@ void ReadTolerances(const YamlField& f, SimulationOptions* o) {
 Scenario Parse(const YamlField& root, const std::string& text) {
   if (!root.node().IsMap()) root.Fail("expected a mapping at the top level");
   root.CheckKeys({"name", "description", "robot", "controller", "trajectory", "duration", "t0", "mode", "sample_rate",
-                  "controller_discretisation", "inter_sample_method", "measurement", "torque_limit", "initial_state", "tolerances", "plant",
-                  "outputs"});
+                  "controller_discretisation", "inter_sample_method", "measurement", "torque_limit", "initial_state",
+                  "tolerances", "plant", "outputs"});
   Scenario s;
   s.file = root.file();
   s.source_text = text;
