@@ -224,7 +224,7 @@ class Integrator {
         Check(CVodeSetJacFn(mem_, JacFn), "CVodeSetJacFn");
       } else {
         // m = 0: plain fixed-point iteration; Anderson acceleration would add
-        // vector work to every iteration, which usually converges in two.
+        // vector work to every iteration, and these converge in one or two.
         NLS_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
         if (!NLS_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
         Check(CVodeSetNonlinearSolver(mem_, NLS_), "CVodeSetNonlinearSolver");

@@ -50,14 +50,17 @@ enum class InterSampleMethod {
   // period (imi2: spring modes near 10 rad/s against T = 0.4 ms), Adams climbs
   // in fewer steps than BDF (6.6 instead of 12.6 per period on imi2 at rtol
   // 1e-10) and a fixed-point iteration costs right-hand sides only, where
-  // Newton needs a complex-step Jacobian and an LU every period. The result
-  // is also closer to a tight-tolerance reference (README "Performance").
+  // Newton needs a complex-step Jacobian and an LU every period (2.4-2.9x
+  // less time on imi2). The result is also closer to a tight-tolerance
+  // reference (README "Simulation": 1.6e-7 against BDF's 4.9e-7 over 2 s).
   kAdamsFixedPoint,
   // CV_BDF, Newton, dense complex-step Jacobian, as in continuous mode: for an
   // inter-sample field that is stiff at the scale of the period (time
   // constants far below 1/f_s, such as a fast controller filter integrated
   // under kExact), where the fixed-point iteration stops converging and Adams
-  // needs steps below the fastest time constant.
+  // needs steps below the fastest time constant. (imi2, rigid_pd with a 10 us
+  // filter, exact step: BDF 37 steps per period, Adams 66 with 9.5
+  // convergence failures, and 1.3x the time.)
   kBdfNewton,
 };
 
