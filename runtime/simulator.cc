@@ -5,6 +5,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
 #include <chrono>
@@ -53,7 +54,7 @@ class ClosedLoop {
   // the reason kept in error().
   int Rhs(double t, const double* X, double* X_dot) {
     if (stalled_) return -1;
-    trajectory_.Evaluate(t, &jet_);
+    if (UsesTrajectory()) trajectory_.Evaluate(t, &jet_);
     if (!Field(t, jet_, X, X_dot, &u_, &xc_dot_)) return 1;
     for (int i = 0; i < size(); ++i)
       if (!std::isfinite(X_dot[i])) {
@@ -67,8 +68,10 @@ class ClosedLoop {
   // is evaluated by the holomorphic extensions of the plant, trajectory and
   // controller (no differences are taken).
   int Jacobian(double t, const double* X, SUNMatrix J) {
-    trajectory_.Evaluate(t, &jet_);
-    for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
+    if (UsesTrajectory()) {
+      trajectory_.Evaluate(t, &jet_);
+      for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
+    }
     const int N = size();
     Xc_.assign(X, X + N);
     Xc_dot_.resize(static_cast<size_t>(N));
@@ -104,6 +107,12 @@ class ClosedLoop {
   long complex_evals = 0;
 
  private:
+  // With u and the controller state both held (sampled data, forward Euler
+  // step) the field is the plant's alone and never reads q_d: evaluating the
+  // trajectory's jet (for the chirp: exp, sin, cos and powers up to the fourth
+  // derivative) would cost more than the plant itself.
+  bool UsesTrajectory() const { return !held_ || integrate_controller_; }
+
   void SetError(double t, const std::string& why) { error_ = fmt::format("t = {:.9g} s: {}", t, why); }
 
   bool StatusOk(double t, const ControllerStatus& s) {
@@ -183,17 +192,20 @@ std::string FlagName(int flag) {
   return s;
 }
 
-// One CVODE integrator (BDF, Newton, dense direct solver, complex-step
-// Jacobian) over a ClosedLoop, released on destruction.
+// One CVODE integrator over a ClosedLoop, released on destruction: BDF,
+// Newton, dense direct solver and complex-step Jacobian, or Adams with a
+// fixed-point iteration (InterSampleMethod).
 class Integrator {
  public:
-  Integrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o)
+  Integrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o,
+             InterSampleMethod method)
       : N_(loop->size()), loop_(loop), errors_{"", loop} {
+    const bool newton = method == InterSampleMethod::kBdfNewton;
     try {
       Check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
       y_ = N_VNew_Serial(N_, ctx_);
       for (int i = 0; i < N_; ++i) NV_Ith_S(y_, i) = X0[i];
-      mem_ = CVodeCreate(CV_BDF, ctx_);
+      mem_ = CVodeCreate(newton ? CV_BDF : CV_ADAMS, ctx_);
       if (!mem_) throw std::runtime_error("CVodeCreate failed");
       Check(CVodeSetErrHandlerFn(mem_, ErrHandler, &errors_), "CVodeSetErrHandlerFn");
       Check(CVodeInit(mem_, RhsFn, t0, y_), "CVodeInit");
@@ -205,10 +217,18 @@ class Integrator {
         for (int i = 0; i < N_; ++i) NV_Ith_S(atol_, i) = o.atol[i];
         Check(CVodeSVtolerances(mem_, o.rtol, atol_), "CVodeSVtolerances");
       }
-      A_ = SUNDenseMatrix(N_, N_, ctx_);
-      LS_ = SUNLinSol_Dense(y_, A_, ctx_);
-      Check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
-      Check(CVodeSetJacFn(mem_, JacFn), "CVodeSetJacFn");
+      if (newton) {
+        A_ = SUNDenseMatrix(N_, N_, ctx_);
+        LS_ = SUNLinSol_Dense(y_, A_, ctx_);
+        Check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
+        Check(CVodeSetJacFn(mem_, JacFn), "CVodeSetJacFn");
+      } else {
+        // m = 0: plain fixed-point iteration; Anderson acceleration would add
+        // vector work to every iteration, and these converge in one or two.
+        NLS_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
+        if (!NLS_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
+        Check(CVodeSetNonlinearSolver(mem_, NLS_), "CVodeSetNonlinearSolver");
+      }
       Check(CVodeSetMaxNumSteps(mem_, o.max_steps), "CVodeSetMaxNumSteps");
     } catch (...) {
       Release();
@@ -248,7 +268,9 @@ class Integrator {
     long v = 0;
     CVodeGetNumSteps(mem_, &v), s->steps += v;
     CVodeGetNumRhsEvals(mem_, &v), s->rhs_evals += v;
-    CVodeGetNumJacEvals(mem_, &v), s->jac_evals += v;
+    // The Jacobian counter belongs to the linear solver interface; without one
+    // CVODE reports an error (and leaves v) instead of zero.
+    if (LS_) CVodeGetNumJacEvals(mem_, &v), s->jac_evals += v;
     CVodeGetNumErrTestFails(mem_, &v), s->err_test_fails += v;
     CVodeGetNumNonlinSolvIters(mem_, &v), s->nonlin_iters += v;
     CVodeGetNumNonlinSolvConvFails(mem_, &v), s->nonlin_conv_fails += v;
@@ -258,6 +280,7 @@ class Integrator {
  private:
   void Release() {
     if (mem_) CVodeFree(&mem_);
+    if (NLS_) SUNNonlinSolFree(NLS_);
     if (LS_) SUNLinSolFree(LS_);
     if (A_) SUNMatDestroy(A_);
     if (atol_) N_VDestroy(atol_);
@@ -274,6 +297,7 @@ class Integrator {
   N_Vector y_ = nullptr, atol_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver LS_ = nullptr;
+  SUNNonlinearSolver NLS_ = nullptr;
   void* mem_ = nullptr;
   ErrorSink errors_;
 };
@@ -416,7 +440,7 @@ SimulationResult RunContinuous(const RunContext& c) {
   c.controller.InitialState(c.o.t0, jet, X0.data(), X0.data() + 2 * n, x_c.data());
   X0.insert(X0.end(), x_c.begin(), x_c.end());
 
-  Integrator integ(&loop, c.o.t0, X0, c.o);
+  Integrator integ(&loop, c.o.t0, X0, c.o, InterSampleMethod::kBdfNewton);
   integ.SetStopTime(c.o.t_final);
   RowBuilder rows(n, false);
   std::vector<double> u(static_cast<size_t>(n)), xc_dot(static_cast<size_t>(nc));
@@ -485,7 +509,7 @@ SimulationResult RunSampled(const RunContext& c) {
 
   std::vector<double> X0 = c.x_plant0;
   if (exact) X0.insert(X0.end(), x_c.begin(), x_c.end());
-  Integrator integ(&loop, o.t0, X0, o);
+  Integrator integ(&loop, o.t0, X0, o, o.inter_sample_method);
   RowBuilder rows(n, true);
   double* X = integ.state();
 
