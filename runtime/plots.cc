@@ -53,11 +53,13 @@ std::string WritePlots(const std::string& run_dir, const LogTable& log, int n, c
     gp += "\nunset output\n";
   }
   // Figs. 4-5 of the paper: the adaptive estimates, when the controller has
-  // them (psfb logs θ̂_L = (J, B, K_m) and θ̂_f = (B/J, K_m/J, 1/J) per joint).
+  // them (psfb logs θ̂_L = (J, B, K_m) and θ̂_f = (B/J, K_m/J, 1/J) per joint;
+  // psfb and ofb log the link estimate Φ̂_v).
   const struct {
     const char *file, *prefix, *ylabel;
   } estimates[] = {{"actuator_estimates.png", "theta_L_hat[", "estimates of (J_i, B_i, K_mi)"},
-                   {"filter_estimates.png", "theta_f_hat[", "estimates of (B_i/J_i, K_mi/J_i, 1/J_i)"}};
+                   {"filter_estimates.png", "theta_f_hat[", "estimates of (B_i/J_i, K_mi/J_i, 1/J_i)"},
+                   {"link_estimates.png", "Phi_v_hat[", "estimate of Phi_v = K_mx^-1 theta_x (eq. 20)"}};
   for (const auto& f : estimates) {
     std::string series;
     for (size_t c = 0; c < log.columns.size(); ++c)
@@ -68,6 +70,18 @@ std::string WritePlots(const std::string& run_dir, const LogTable& log, int n, c
     gp += fmt::format("set output {}\nset title {}\nset ylabel {}\nplot {}\nunset output\n",
                       Quote((dir / f.file).string()), Quote(title), Quote(f.ylabel), series);
   }
+  // The output-feedback observer's error q_m − x̂1 (docs/ofb.md), when logged.
+  std::string observer;
+  for (int i = 1; i <= n; ++i) {
+    const int qm = log.Find("q_m" + std::to_string(i)), x1 = log.Find("x1_hat[" + std::to_string(i - 1) + "]");
+    if (qm < 0 || x1 < 0) break;
+    observer += fmt::format("{}{} skip 1 using 1:((${}-${})*{:.17g}) with lines lw 1.5 title 'link {}'",
+                            observer.empty() ? "" : ", ", data, qm + 1, x1 + 1, 180.0 / std::numbers::pi, i);
+  }
+  if (!observer.empty())
+    gp += fmt::format("set output {}\nset title {}\nset ylabel {}\nplot {}\nunset output\n",
+                      Quote((dir / "observer_error.png").string()), Quote(title),
+                      Quote("observer error q_m - x1_hat (deg)"), observer);
   const fs::path script = dir / "plots.gp";
   std::ofstream(script) << gp;
   const fs::path err = dir / "gnuplot.err";

@@ -10,7 +10,10 @@ namespace rlfj {
 // Writes run_dir/plots/plots.gp and runs gnuplot (pngcairo terminal) on
 // run_dir/log.csv to make, per joint, the tracking error q_d − q (deg,
 // Fig. 1 of the paper), the deflection q_m − q (deg, Fig. 2) and the applied
-// torque u (N m, Fig. 3): tracking_error.png, deflection.png, torque.png.
+// torque u (N m, Fig. 3): tracking_error.png, deflection.png, torque.png;
+// and when the log has them, the adaptive estimates (actuator_estimates.png,
+// filter_estimates.png, link_estimates.png: Figs. 4-5) and the OFB observer's
+// error q_m − x̂1 (observer_error.png).
 // Returns an empty string on success, otherwise a warning (gnuplot missing
 // or failing); plots are never a reason to fail a run.
 std::string WritePlots(const std::string& run_dir, const LogTable& log, int n, const std::string& title);
