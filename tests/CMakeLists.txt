@@ -24,7 +24,7 @@ rlfj_add_test(emitter_test SOURCES emitter_test.cc LIBS rlfj_codegen rlfj_runtim
 rlfj_add_test(psfb_test SOURCES psfb_test.cc LIBS rlfj_codegen rlfj_runtime rlfj_verify)
 rlfj_add_test(ofb_test SOURCES ofb_test.cc LIBS rlfj_codegen rlfj_runtime rlfj_sim rlfj_verify)
 rlfj_add_test(eval_command_test SOURCES eval_command_test.cc LIBS rlfj_cli)
-rlfj_add_test(gain_analysis_test SOURCES gain_analysis_test.cc LIBS rlfj_verify rlfj_runtime)
+rlfj_add_test(gain_analysis_test SOURCES gain_analysis_test.cc LIBS rlfj_cli rlfj_verify rlfj_runtime)
 
 # Reference dynamics from orocos-kdl (the config defines orocos_kdl_LIBRARIES
 # but no imported target).

@@ -7,7 +7,10 @@
 
 #include <cmath>
 
+#include "cli/scenario_gains.h"
 #include "runtime/psfb_gains.h"
+#include "runtime/scenario.h"
+#include "tests/tracking_tail.h"
 
 namespace rlfj {
 namespace {
@@ -104,6 +107,36 @@ TEST(GainTuning, FindsAStableSampledLoopWithinTheBoundsDeterministically) {
       EXPECT_GE(ratio, 1 / o.max_factor * (1 - 1e-5)) << block;
     }
   EXPECT_EQ(a.gains.at("Gamma_L"), start.at("Gamma_L"));  // adaptation gains are not tuned
+}
+
+// scenarios/psfb_imi2_30khz.yaml: what its header claims. Stable at rest in
+// continuous time and sampled from 5 kHz (not at 2.5 kHz); along the chirp in
+// continuous time it completes, and with the estimates at the truth (emk) it
+// tracks to Table I's errors at the torque the trajectory requires.
+TEST(PsfbImi2LinkGains, StableFrom5kHzAndTracksTheChirp) {
+  const cli::ScenarioGains sg = cli::ReadScenarioGains("scenarios/psfb_imi2_30khz.yaml");
+  const ClosedLoopPoint rest = RestPoint(*sg.robot, sg.packed, {0.0, 0.0});
+  EXPECT_TRUE(LineariseClosedLoop(*sg.robot, rest).stable());
+  EXPECT_FALSE(LineariseSampledData(*sg.robot, rest, 2500, Discretisation::kForwardEuler).stable());
+  EXPECT_TRUE(LineariseSampledData(*sg.robot, rest, 5000, Discretisation::kForwardEuler).stable());
+  EXPECT_TRUE(LineariseSampledData(*sg.robot, rest, 30000, Discretisation::kForwardEuler).stable());
+  for (const char* controller : {"psfb", "emk"}) {
+    Scenario s = LoadScenario("scenarios/psfb_imi2_30khz.yaml");
+    if (std::string(controller) == "emk") {
+      std::string text = s.source_text;
+      text.replace(text.find("  name: psfb"), 12, "  name: emk");
+      s = ParseScenario(text, "psfb_imi2_30khz.yaml (emk)");
+    }
+    s.options.mode = SimulationMode::kContinuous;
+    s.options.t_final = 60;
+    const Tail tail = RunTail(s, 10);
+    ASSERT_TRUE(tail.ok) << controller << ": " << tail.message;
+    if (std::string(controller) == "emk") {
+      EXPECT_LT(tail.e[0], 0.09);
+      EXPECT_LT(tail.e[1], 0.25);
+      for (int i = 0; i < 2; ++i) EXPECT_NEAR(tail.u[i], tail.u_ff[i], 0.02 * tail.u_ff[i]) << "link " << i + 1;
+    }
+  }
 }
 
 }  // namespace

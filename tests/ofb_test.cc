@@ -10,12 +10,12 @@
 #include "codegen/description.h"
 #include "codegen/model.h"
 #include "codegen/ofb.h"
-#include "runtime/feedforward.h"
 #include "runtime/generated_controller.h"
 #include "runtime/psfb_gains.h"
 #include "runtime/robot_model.h"
 #include "runtime/scenario.h"
 #include "runtime/simulator.h"
+#include "tests/tracking_tail.h"
 #include "verify/controller_checks.h"
 #include "verify/ofb_lyapunov.h"
 
@@ -159,33 +159,6 @@ TEST(OfbLyapunov, DecreasesWhereTheGainConditionHolds) {
   EXPECT_GT(increasing, 0);
 }
 
-// The scenario's run: max |e| over the last `window` seconds and max |u| there.
-struct Tail {
-  double e[2] = {0, 0}, u[2] = {0, 0};
-};
-class TailObserver : public SimulationObserver {
- public:
-  explicit TailObserver(double from) : from_(from) {}
-  void Begin(const std::vector<std::string>& columns) override {
-    for (size_t c = 0; c < columns.size(); ++c) {
-      if (columns[c] == "e1") e_ = static_cast<int>(c);
-      if (columns[c] == "u1") u_ = static_cast<int>(c);
-    }
-  }
-  void Row(const std::vector<double>& v) override {
-    if (v[0] < from_) return;
-    for (int i = 0; i < 2; ++i) {
-      tail.e[i] = std::max(tail.e[i], std::abs(v[e_ + i]) * 180 / M_PI);
-      tail.u[i] = std::max(tail.u[i], std::abs(v[u_ + i]));
-    }
-  }
-  Tail tail;
-
- private:
-  double from_;
-  int e_ = 0, u_ = 0;
-};
-
 // Tracking: within Table I's errors (0.09° / 0.25°) and at the torque the
 // trajectory itself requires (exact inverse dynamics, runtime/feedforward.h),
 // in continuous time and sampled at 2.5 kHz (unquantised: with the 20000-count
@@ -196,20 +169,11 @@ TEST(OfbImi2, TracksThePapersTrajectoryContinuousAndSampled) {
     s.options.mode = sampled ? SimulationMode::kSampledData : SimulationMode::kContinuous;
     s.options.measurement.link_counts_per_rev = 0;
     s.options.t_final = sampled ? 30 : 60;
-    const double from = s.options.t_final - 5;
-    TailObserver obs(from);
-    const SimulationResult res = Simulate(Plant(*s.robot, s.plant), *s.controller, *s.trajectory, s.initial, s.options, &obs);
-    ASSERT_TRUE(res.ok) << res.message;
-    EXPECT_LT(obs.tail.e[0], 0.09) << "sampled " << sampled;
-    EXPECT_LT(obs.tail.e[1], 0.25) << "sampled " << sampled;
-    const FlexibleJointFeedforward ff(*s.robot, s.plant);
-    double u_ff[2] = {0, 0};
-    for (double t = from; t <= s.options.t_final; t += 1e-3) {
-      MotorFeedforward<double> m;
-      ff.Evaluate(s.trajectory->At(t), &m);
-      for (int i = 0; i < 2; ++i) u_ff[i] = std::max(u_ff[i], std::abs(m.u_ff[i]));
-    }
-    for (int i = 0; i < 2; ++i) EXPECT_NEAR(obs.tail.u[i], u_ff[i], 0.02 * u_ff[i]) << "link " << i + 1;
+    const Tail tail = RunTail(s, 5);
+    ASSERT_TRUE(tail.ok) << tail.message;
+    EXPECT_LT(tail.e[0], 0.09) << "sampled " << sampled;
+    EXPECT_LT(tail.e[1], 0.25) << "sampled " << sampled;
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(tail.u[i], tail.u_ff[i], 0.02 * tail.u_ff[i]) << "link " << i + 1;
   }
 }
 
