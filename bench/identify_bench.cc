@@ -43,9 +43,19 @@ mode: continuous
 outputs: {log_rate: 2500}
 )";
 
+// The logs written by LogPath, removed when the program ends.
+struct TempLogs {
+  std::map<std::string, std::string> paths;
+  ~TempLogs() {
+    std::error_code ec;
+    for (const auto& [robot, path] : paths) std::filesystem::remove(path, ec);
+  }
+};
+
 // The 60 s, 2.5 kHz log of `robot`, simulated on first use.
 const std::string& LogPath(const std::string& robot) {
-  static std::map<std::string, std::string> paths;
+  static TempLogs logs;
+  std::map<std::string, std::string>& paths = logs.paths;
   auto it = paths.find(robot);
   if (it != paths.end()) return it->second;
   const Scenario s = robot == "imi2" ? LoadScenario(RLFJ_SOURCE_DIR "/scenarios/excitation_imi2.yaml")
