@@ -111,6 +111,7 @@ TEST(OfbLyapunov, TheDerivativeOfV5IsTheSumOfTheAnalysisTerms) {
     const LyapunovCheck check = CheckOfbLyapunov(FindRobot(robot), RandomClosedLoopPoints(FindRobot(robot), 50, 8, "ofb"));
     EXPECT_TRUE(check.report.passed()) << robot << "\n" << FormatLyapunovCheck(check);
     EXPECT_LT(check.report.checks.at(0).worst, 1e-9);
+    std::printf("%s: dV5/dt identity worst %.3e\n", robot, check.report.checks.at(0).worst);
   }
 }
 
