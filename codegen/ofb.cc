@@ -48,7 +48,7 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   // x̂̇1 = x̂2 − K_m η only for α1 = α2 = 1; K_m(α1 Tanh(e) + α2 Tanh(e_f)) does
   // for all gains, and x̂̇1 = x̂2 − K_m η is what cancels the link's −ηᵀK_m x̃1
   // against the observer's x̃1ᵀK_m η in V5 (docs/ofb.md).
-  std::vector<ex> x1_hat(n), rho_dot(n), x2_hat_dot_open(n);
+  std::vector<ex> x1_hat(n), rho_dot(n);
   GiNaC::exmap seed = L.seeds;
   for (int i = 0; i < n; ++i) {
     x1_hat[i] = dag.Add(rho[i] - Km[i] * e[i]);                          // eq. (88)

@@ -1,8 +1,5 @@
 #include "codegen/psfb.h"
 
-#include <map>
-#include <stdexcept>
-
 #include "codegen/link_design.h"
 
 namespace rlfj {
