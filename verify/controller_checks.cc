@@ -15,19 +15,6 @@ namespace {
 
 using Cplx = std::complex<double>;
 
-// η of (21) from the true q̇, which the controller cannot see.
-Eigen::VectorXd TrueEta(const GeneratedControllerInfo& info, const ClosedLoopPoint& pt, const std::vector<double>& I) {
-  const int n = static_cast<int>(pt.q.size());
-  const BlockInfo &e = GeneratedControllerInfo::Find(info.intermediate_blocks, "e"),
-                  &y = GeneratedControllerInfo::Find(info.intermediate_blocks, "y");
-  const double a1 = pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, "alpha1").offset],
-               a2 = pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, "alpha2").offset];
-  Eigen::VectorXd eta(n);
-  for (int i = 0; i < n; ++i)
-    eta[i] = (pt.jet[n + i] - pt.q_dot[i]) + a1 * std::tanh(I[e.offset + i]) + a2 * I[y.offset + i];
-  return eta;
-}
-
 // The link-side identities of Section 3.2, shared by psfb and ofb: Ẏ_dx, Ÿ_dx,
 // ẏ of (22) and Φ̂̇_v = Γ Y_dxᵀ η (30), from the intermediates I and their rates.
 void LinkIdentities(const GeneratedControllerInfo& info, const ClosedLoopPoint& pt, const std::vector<double>& I,
@@ -155,9 +142,7 @@ VerifyReport VerifyPsfb(const RobotModel& robot, const std::vector<ClosedLoopPoi
   };
 
   for (const ClosedLoopPoint& pt : pts) {
-    const ClosedLoopEval<double> ev =
-        loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, {pt.jet.begin(), pt.jet.begin() + 5 * n}, pt.gains);
-    if (ev.status) throw std::runtime_error("controller check: tanh filter out of its domain at a check point");
+    const ClosedLoopEval<double> ev = EvaluateAt(loop, pt, "controller check");
     const auto& g = pt.gains;
     const auto& I = ev.inter;
     auto at = [&](const BlockInfo& b, int r, int c = 0) { return I[b.offset + r * b.cols + c]; };
@@ -289,9 +274,7 @@ VerifyReport VerifyOfb(const RobotModel& robot, const std::vector<ClosedLoopPoin
                                "J x2_tilde_dot = -K_m x1_tilde - B x2_tilde"};
   std::vector<std::vector<double>> cs, fd;
   for (const ClosedLoopPoint& pt : pts) {
-    const ClosedLoopEval<double> ev =
-        loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, {pt.jet.begin(), pt.jet.begin() + 5 * n}, pt.gains);
-    if (ev.status) throw std::runtime_error("controller check: tanh filter out of its domain at a check point");
+    const ClosedLoopEval<double> ev = EvaluateAt(loop, pt, "controller check");
     const auto& g = pt.gains;
     const auto& I = ev.inter;
     auto at = [&](const BlockInfo& b, int r, int c = 0) { return I[b.offset + r * b.cols + c]; };

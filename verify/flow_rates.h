@@ -4,6 +4,8 @@
 #include <Eigen/Dense>
 #include <complex>
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "verify/closed_loop.h"
@@ -15,6 +17,23 @@ namespace rlfj {
 struct FlowState {
   std::vector<std::complex<double>> q, q_dot, q_m, q_m_dot, x, jet, gains;
 };
+
+// The closed loop at `pt` (its jet up to q_d^(4)) in double or complex
+// arithmetic; throws std::runtime_error naming `check` when the tanh filter is
+// out of its domain there.
+template <typename S>
+ClosedLoopEval<S> EvaluateAt(const ClosedLoop<S>& loop, const ClosedLoopPoint& pt, const std::string& check) {
+  const size_t n = pt.q.size();
+  auto as = [](const std::vector<double>& v, size_t size) { return std::vector<S>(v.begin(), v.begin() + size); };
+  ClosedLoopEval<S> ev = loop(as(pt.q, n), as(pt.q_dot, n), as(pt.q_m, n), as(pt.q_m_dot, n), as(pt.x, pt.x.size()),
+                              as(pt.jet, 5 * n), as(pt.gains, pt.gains.size()));
+  if (ev.status) throw std::runtime_error(check + ": tanh filter out of its domain at a check point");
+  return ev;
+}
+
+// η of (21) from the true q̇ of `pt` (which the controller cannot see) and the
+// intermediates `I` of its generated controller there.
+Eigen::VectorXd TrueEta(const GeneratedControllerInfo& info, const ClosedLoopPoint& pt, const std::vector<double>& I);
 
 // Signals whose time derivatives a check needs besides the intermediates
 // (e.g. r̃ of eq. 46, or a Lyapunov function), from the moved state and the

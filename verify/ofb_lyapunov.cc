@@ -91,19 +91,12 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
   c.m1 = INFINITY;
   for (const ClosedLoopPoint& pt : points) {
     if (pt.kind != "ofb") throw std::invalid_argument("CheckOfbLyapunov: points of controller '" + pt.kind + "'");
-    const std::vector<double> jet(pt.jet.begin(), pt.jet.begin() + 5 * n);
-    const ClosedLoopEval<double> ev = loop(pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, jet, pt.gains);
-    if (ev.status) throw std::runtime_error("Lyapunov check: tanh filter out of its domain at a point");
+    const ClosedLoopEval<double> ev = EvaluateAt(loop, pt, "Lyapunov check");
     // The terms from the complex-arithmetic evaluation the complex step
     // differentiates: with stiff gains one ulp of difference between a real
     // and a complex tanh, times k_n7 (Ω2 + 2K_m)², is not negligible.
     std::vector<double> I;
-    {
-      const std::vector<Cplx> cq(pt.q.begin(), pt.q.end()), cqd(pt.q_dot.begin(), pt.q_dot.end()),
-          cqm(pt.q_m.begin(), pt.q_m.end()), cqmd(pt.q_m_dot.begin(), pt.q_m_dot.end()), cx(pt.x.begin(), pt.x.end()),
-          cjet(jet.begin(), jet.end()), cg(pt.gains.begin(), pt.gains.end());
-      for (const Cplx& v : cloop(cq, cqd, cqm, cqmd, cx, cjet, cg).inter) I.push_back(v.real());
-    }
+    for (const Cplx& v : EvaluateAt(cloop, pt, "Lyapunov check").inter) I.push_back(v.real());
     auto g = [&](const char* name, int k = 0) { return pt.gains[L.G(name).offset + k]; };
     auto at = [&](const char* name, int r, int col = 0) {
       const BlockInfo& b = L.I(name);
@@ -116,12 +109,13 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
       return std::vector<Cplx>{V5<Cplx>(robot, L, s.q, s.q_dot, s.q_m, s.q_m_dot, s.x, s.jet, s.gains, e.inter, Phi_true)};
     };
     LyapunovPoint lp;
-    lp.V = V5<double>(robot, L, pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, jet, pt.gains, I, Phi_true);
+    lp.V = V5<double>(robot, L, pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, pt.jet, pt.gains, I, Phi_true);
     lp.V_dot = RatesAlongFlow(cloop, pt, ev, 0, v5).back();
     lp.flow_scale = RateScales(cloop, pt, ev, v5).back();
 
     // The analysis' terms, each from its own formula.
-    Eigen::VectorXd eta(n), th(n), y(n), etaL(n), etaa(n), x2t(n), x1t(n), Km(n), K(n), Psi(n), Bk(n), Jk(n);
+    const Eigen::VectorXd eta = TrueEta(info, pt, I);
+    Eigen::VectorXd th(n), y(n), etaL(n), etaa(n), x2t(n), x1t(n), Km(n), K(n), Psi(n), Bk(n), Jk(n);
     Eigen::MatrixXd M(n, n), Vm(n, n), Om2(n, n), Om4(n, n), Yx(n, L.I("Y_dx").cols);
     std::vector<double> Mv(n * n), Vmv(n * n);
     robot.f.mass_matrix(pt.q.data(), robot.theta_true.data(), Mv.data());
@@ -129,7 +123,6 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
     for (int i = 0; i < n; ++i) {
       th[i] = std::tanh(pt.jet[i] - pt.q[i]);
       y[i] = at("y", i);
-      eta[i] = pt.jet[n + i] - pt.q_dot[i] + a1 * th[i] + a2 * y[i];
       etaL[i] = at("eta_L", i);
       etaa[i] = at("eta_a", i);
       x1t[i] = pt.q_m[i] - at("x1_hat", i);
