@@ -23,26 +23,6 @@ namespace {
 using namespace rlfj;
 using namespace rlfj::identify;
 
-const char* kPuma = R"(
-robot: puma560
-controller:
-  name: rigid_pd
-  gains: {K_p: [3000, 3000, 2000, 300, 300, 300], K_d: [300, 300, 200, 20, 20, 20], tau: 0.002, feedforward: rigid}
-trajectory:
-  type: fourier
-  omega_f: 0.6283185307179586
-  joints:
-    - {offset: 0.0, a: [0.4, -0.2, 0.1, 0.05], b: [0.1, 0.1, -0.05, 0.03]}
-    - {offset: -0.5, a: [0.3, 0.15, -0.1, 0.05], b: [-0.2, 0.1, 0.08, -0.04]}
-    - {offset: 0.8, a: [-0.3, 0.2, 0.1, -0.05], b: [0.2, -0.1, 0.06, 0.04]}
-    - {offset: 0.2, a: [0.5, -0.2, 0.15, 0.1], b: [0.3, 0.2, -0.1, 0.05]}
-    - {offset: -0.3, a: [0.4, 0.25, -0.1, 0.08], b: [-0.2, 0.15, 0.1, -0.06]}
-    - {offset: 0.1, a: [0.6, -0.3, 0.2, 0.1], b: [0.2, 0.3, -0.15, 0.05]}
-duration: 60
-mode: continuous
-outputs: {log_rate: 2500}
-)";
-
 // The logs written by LogPath, removed when the program ends.
 struct TempLogs {
   std::map<std::string, std::string> paths;
@@ -59,7 +39,7 @@ const std::string& LogPath(const std::string& robot) {
   auto it = paths.find(robot);
   if (it != paths.end()) return it->second;
   const Scenario s = robot == "imi2" ? LoadScenario(RLFJ_SOURCE_DIR "/scenarios/excitation_imi2.yaml")
-                                     : ParseScenario(kPuma, "puma_excitation.yaml");
+                                     : LoadScenario(RLFJ_SOURCE_DIR "/scenarios/excitation_puma560.yaml");
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("rlfj_identify_bench_" + robot + "_" + std::to_string(getpid()) + ".csv"))
                                .string();

@@ -111,26 +111,10 @@ TEST(IdimLs, QuantisedNoisySampledDataImi2LogIsWithinFivePercent) {
 // relative error is undefined, and the test bounds their share of the link
 // torques instead: max over joints i of rms_k(Y_ij θ̂_j) / rms_k(τ_i) <= 2 %.
 TEST(IdimLs, Puma560WithGravityClosedLoopBaseParametersWithinTwoPercent) {
-  const Scenario s = ParseScenario(R"(
-robot: puma560
-controller:
-  name: rigid_pd
-  gains: {K_p: [3000, 3000, 2000, 300, 300, 300], K_d: [300, 300, 200, 20, 20, 20], tau: 0.002, feedforward: rigid}
-trajectory:
-  type: fourier
-  omega_f: 0.6283185307179586
-  joints:
-    - {offset: 0.0, a: [0.4, -0.2, 0.1, 0.05], b: [0.1, 0.1, -0.05, 0.03]}
-    - {offset: -0.5, a: [0.3, 0.15, -0.1, 0.05], b: [-0.2, 0.1, 0.08, -0.04]}
-    - {offset: 0.8, a: [-0.3, 0.2, 0.1, -0.05], b: [0.2, -0.1, 0.06, 0.04]}
-    - {offset: 0.2, a: [0.5, -0.2, 0.15, 0.1], b: [0.3, 0.2, -0.1, 0.05]}
-    - {offset: -0.3, a: [0.4, 0.25, -0.1, 0.08], b: [-0.2, 0.15, 0.1, -0.06]}
-    - {offset: 0.1, a: [0.6, -0.3, 0.2, 0.1], b: [0.2, 0.3, -0.15, 0.05]}
-duration: 20
-mode: continuous
-outputs: {log_rate: 1000}
-)",
-                                   "puma_excitation.yaml");
+  // The shipped excitation, first 20 s logged at 1 kHz.
+  Scenario s = LoadScenario("scenarios/excitation_puma560.yaml");
+  s.options.t_final = 20;
+  s.options.output_interval = 1e-3;
   const TempDir tmp("idim_puma");
   const std::string path = tmp.path() + "/log.csv";
   ASSERT_TRUE(SimulateExcitationLog(s, path).ok);
