@@ -53,6 +53,7 @@ find_package(CLI11 QUIET)
 # globbing, so adding one needs no CMake edit (see README, "Adding a robot").
 set(RLFJ_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
+add_subdirectory(core)
 add_subdirectory(codegen)
 add_subdirectory(runtime)
 add_subdirectory(verify)

@@ -5,7 +5,7 @@
 #include <memory>
 #include <set>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "runtime/psfb_gains.h"
 
 namespace rlfj::cli {

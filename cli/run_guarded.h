@@ -4,7 +4,7 @@
 #include <functional>
 #include <iostream>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj::cli {
 

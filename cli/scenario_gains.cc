@@ -2,7 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj::cli {
 

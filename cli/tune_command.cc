@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "cli/scenario_gains.h"
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "verify/gain_tuning.h"
 
 namespace rlfj::cli {

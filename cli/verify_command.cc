@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "cli/scenario_gains.h"
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "runtime/robot_model.h"
 #include "verify/controller_checks.h"
 #include "verify/gain_analysis.h"

@@ -10,5 +10,5 @@ add_library(rlfj_codegen
   psfb.cc)
 target_include_directories(rlfj_codegen PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_codegen
-  PUBLIC PkgConfig::GINAC
+  PUBLIC rlfj_core PkgConfig::GINAC
   PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj {
 namespace {

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "codegen/emitter.h"
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "codegen/uniform.h"
 
 namespace rlfj {

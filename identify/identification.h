@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "runtime/plant.h"
 #include "runtime/robot_model.h"
 

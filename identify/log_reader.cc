@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj::identify {
 namespace {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "identify/identification.h"
 
 namespace rlfj::identify {

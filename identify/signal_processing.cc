@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unsupported/Eigen/FFT>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj::identify {
 

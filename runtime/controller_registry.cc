@@ -3,7 +3,7 @@
 #include <map>
 #include <mutex>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "runtime/generated_controller.h"
 #include "runtime/psfb_gains.h"
 #include "runtime/rigid_pd.h"

@@ -8,7 +8,7 @@
 
 #include "runtime/controller.h"
 #include "runtime/robot_model.h"
-#include "runtime/yaml_field.h"
+#include "core/yaml_field.h"
 
 namespace rlfj {
 

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "runtime/controller_registry.h"
-#include "runtime/yaml_field.h"
+#include "core/yaml_field.h"
 
 namespace rlfj {
 namespace {

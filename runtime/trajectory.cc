@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "codegen/description.h"
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj {
 namespace {

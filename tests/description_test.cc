@@ -16,7 +16,7 @@
 #include <string>
 
 #include "codegen/description.h"
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "codegen/model.h"
 
 namespace rlfj {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj {
 namespace {

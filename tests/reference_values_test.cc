@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "excitation_logs.h"
 
 namespace rlfj::identify {

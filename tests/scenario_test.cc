@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 #include "runtime/rigid_pd.h"
 
 namespace rlfj {

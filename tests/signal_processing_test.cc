@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj::identify {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj {
 namespace {

@@ -1,5 +1,5 @@
-#ifndef RLFJ_CODEGEN_INPUT_ERROR_H_
-#define RLFJ_CODEGEN_INPUT_ERROR_H_
+#ifndef RLFJ_CORE_INPUT_ERROR_H_
+#define RLFJ_CORE_INPUT_ERROR_H_
 
 #include <stdexcept>
 #include <string>
@@ -36,4 +36,4 @@ class InputError : public std::runtime_error {
 
 }  // namespace rlfj
 
-#endif  // RLFJ_CODEGEN_INPUT_ERROR_H_
+#endif  // RLFJ_CORE_INPUT_ERROR_H_

@@ -1,5 +1,5 @@
-#ifndef RLFJ_RUNTIME_YAML_FIELD_H_
-#define RLFJ_RUNTIME_YAML_FIELD_H_
+#ifndef RLFJ_CORE_YAML_FIELD_H_
+#define RLFJ_CORE_YAML_FIELD_H_
 
 #include <yaml-cpp/yaml.h>
 
@@ -62,4 +62,4 @@ class YamlField {
 
 }  // namespace rlfj
 
-#endif  // RLFJ_RUNTIME_YAML_FIELD_H_
+#endif  // RLFJ_CORE_YAML_FIELD_H_

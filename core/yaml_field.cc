@@ -1,8 +1,8 @@
-#include "runtime/yaml_field.h"
+#include "core/yaml_field.h"
 
 #include <cmath>
 
-#include "codegen/input_error.h"
+#include "core/input_error.h"
 
 namespace rlfj {
 namespace {
