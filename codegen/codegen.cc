@@ -196,11 +196,11 @@ std::string RenderController(const PlantDescription& d, const ControllerDerivati
   const std::vector<EmitFunction> fns = {
       {"derivative",
        kind.u_doc + " and ẋ of the controller state; returns i+1 when |y_i| >= 1 (tanh filter out of its domain).",
-       {"qd_jet", "q", "q_m", "x", "gains", "u", "x_dot"}, all, {{"u", c.u}, {"x_dot", c.x_dot}}, c.y},
+       {"qd_jet", "q", "q_m", "x", "gains", "u", "x_dot"}, all, {{"u", c.u}, {"x_dot", c.StateDerivative()}}, c.y},
       {"intermediates", "every named intermediate (layout kIntermediates); returns i+1 when |y_i| >= 1.",
        {"qd_jet", "q", "q_m", "x", "gains", "out"}, all, {{"out", inter}}, c.y},
       {"initial_state", kind.x0_doc,
-       {"qd_jet", "q", "q_m", "gains", "x0"}, no_state, {{"x0", c.x0}}, {}}};
+       {"qd_jet", "q", "q_m", "gains", "x0"}, no_state, {{"x0", c.InitialState()}}, {}}};
 
   std::vector<std::string> state_names, gain_names, inter_names;
   const Json states = Layout(c.states, &state_names), gains = Layout(c.gains, &gain_names),

@@ -20,6 +20,35 @@ std::vector<symbol> ControllerDerivation::GainSymbols() const {
   return v;
 }
 
+Block& ControllerDerivation::State(const std::string& name) {
+  for (auto& b : states)
+    if (b.name == name) return b;
+  throw std::logic_error("controller derivation: no state block '" + name + "'");
+}
+
+namespace {
+std::vector<ex> Concatenated(const std::vector<Block>& states, std::vector<ex> Block::*part, const char* what) {
+  std::vector<ex> v;
+  for (const auto& b : states) {
+    const std::vector<ex>& values = b.*part;
+    if (values.size() != b.symbols.size())
+      throw std::logic_error("controller derivation: state block '" + b.name + "' has " +
+                             std::to_string(values.size()) + " " + what + " entries for " +
+                             std::to_string(b.symbols.size()) + " states");
+    v.insert(v.end(), values.begin(), values.end());
+  }
+  return v;
+}
+}  // namespace
+
+std::vector<ex> ControllerDerivation::StateDerivative() const {
+  return Concatenated(states, &Block::derivative, "derivative");
+}
+
+std::vector<ex> ControllerDerivation::InitialState() const {
+  return Concatenated(states, &Block::initial, "initial-value");
+}
+
 std::vector<symbol> NumberedSymbols(const std::string& prefix, int count) {
   std::vector<symbol> v;
   for (int i = 1; i <= count; ++i) v.emplace_back(prefix + std::to_string(i));

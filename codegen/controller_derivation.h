@@ -18,6 +18,10 @@ struct Block {
   std::vector<GiNaC::symbol> symbols;  // inputs: the symbols, row-major
   std::vector<GiNaC::ex> values;       // outputs: the expressions, row-major
   std::string doc;
+  // State blocks only: the time derivative of each symbol and its value at
+  // t = 0, over the runtime inputs. The controller's x_dot and x0 are these,
+  // concatenated in block order, so the layout is declared once.
+  std::vector<GiNaC::ex> derivative, initial;
 };
 
 // A controller derived on a model's DAG (PSFB of Sections 3–4, OFB of
@@ -28,15 +32,22 @@ struct ControllerDerivation {
   // Runtime inputs.
   std::vector<GiNaC::symbol> qd_jet;  // q_d^(k)_i at index k*n + i, k = 0..4
   std::vector<GiNaC::symbol> q, q_m;  // measurements (q_m is not read by output feedback)
-  std::vector<Block> states;          // controller state x
+  std::vector<Block> states;          // controller state x, each with its derivative and x(0)
   std::vector<Block> gains;           // gains, known parameters and initial estimates
   // Outputs.
-  std::vector<GiNaC::ex> u, x_dot, x0;
+  std::vector<GiNaC::ex> u;
   std::vector<GiNaC::ex> y;           // tanh-filter outputs, guarded to (−1, 1)
   std::vector<Block> intermediates;   // named signals for verification and `rlfj eval`
 
   std::vector<GiNaC::symbol> StateSymbols() const;
   std::vector<GiNaC::symbol> GainSymbols() const;
+  // The state block called `name`; throws std::logic_error when there is none.
+  Block& State(const std::string& name);
+  // x_dot and x(0): every state block's derivative and initial value in block
+  // order. Throws std::logic_error naming a block whose derivative or initial
+  // value is missing or of the wrong size.
+  std::vector<GiNaC::ex> StateDerivative() const;
+  std::vector<GiNaC::ex> InitialState() const;
 };
 
 // s1 ... s`count` named prefix + index (1-based, as in the paper).

@@ -3,6 +3,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/block_names.h"
+
 namespace rlfj {
 
 using GiNaC::ex;
@@ -107,27 +109,27 @@ std::vector<ex> LinkDesign::Expanded(const std::vector<ex>& Y) const {
 }
 
 Block LinkDesign::InputBlockOf(const std::string& name) const {
-  if (name == "p") return InputBlock("p", P, "tanh-filter state, eq. (34); y = p − k e");
-  if (name == "w") return InputBlock("w", W, "integration-by-parts state of Φ̂_v (Remark 2)");
-  if (name == "k") return InputBlock("k", K, "diagonal control gain k, eqs. (22), (28)");
-  if (name == "Psi") return InputBlock("Psi", Psi, "diagonal control gain Ψ, eq. (28)");
-  if (name == "alpha1") return InputBlock("alpha1", {alpha1}, "filter gain α1, eq. (21)");
-  if (name == "alpha2") return InputBlock("alpha2", {alpha2}, "filter gain α2, eq. (21)");
-  if (name == "alpha3") return InputBlock("alpha3", {alpha3}, "filter gain α3, eq. (22)");
-  if (name == "Gamma") return InputBlock("Gamma", Gamma, "diagonal adaptation gain Γ, eq. (30)");
-  if (name == "Phi_v_hat0") return InputBlock("Phi_v_hat0", Phi0, "initial estimate Φ̂_v(0)");
+  if (name == block::p) return InputBlock(block::p, P, "tanh-filter state, eq. (34); y = p − k e");
+  if (name == block::w) return InputBlock(block::w, W, "integration-by-parts state of Φ̂_v (Remark 2)");
+  if (name == block::k) return InputBlock(block::k, K, "diagonal control gain k, eqs. (22), (28)");
+  if (name == block::Psi) return InputBlock(block::Psi, Psi, "diagonal control gain Ψ, eq. (28)");
+  if (name == block::alpha1) return InputBlock(block::alpha1, {alpha1}, "filter gain α1, eq. (21)");
+  if (name == block::alpha2) return InputBlock(block::alpha2, {alpha2}, "filter gain α2, eq. (21)");
+  if (name == block::alpha3) return InputBlock(block::alpha3, {alpha3}, "filter gain α3, eq. (22)");
+  if (name == block::Gamma) return InputBlock(block::Gamma, Gamma, "diagonal adaptation gain Γ, eq. (30)");
+  if (name == block::Phi_v_hat0) return InputBlock(block::Phi_v_hat0, Phi0, "initial estimate Φ̂_v(0)");
   throw std::logic_error("no link-side block '" + name + "'");
 }
 
 std::vector<Block> LinkDesign::Intermediates() const {
   const int np = n * p;
-  return {OutputBlock("e", n, 1, e, "tracking error q_d − q, eq. (14)"),
-          OutputBlock("y", n, 1, y, "y = Tanh(e_f) = p − k e, eq. (33)"),
-          OutputBlock("Y_dx", n, np, Expanded(Yd), "expanded desired regressor, eq. (16)"),
-          OutputBlock("Y_dx_dot", n, np, Expanded(Yd_dot), "d/dt Y_dx"),
-          OutputBlock("Y_dx_ddot", n, np, Expanded(Yd_ddot), "d²/dt² Y_dx"),
-          OutputBlock("Phi_v_hat", np, 1, Phi, "estimate Φ̂_v, eq. (30) integrated by parts"),
-          OutputBlock("q_md", n, 1, q_md, "desired actuator position, eq. (28)")};
+  return {OutputBlock(block::e, n, 1, e, "tracking error q_d − q, eq. (14)"),
+          OutputBlock(block::y, n, 1, y, "y = Tanh(e_f) = p − k e, eq. (33)"),
+          OutputBlock(block::Y_dx, n, np, Expanded(Yd), "expanded desired regressor, eq. (16)"),
+          OutputBlock(block::Y_dx_dot, n, np, Expanded(Yd_dot), "d/dt Y_dx"),
+          OutputBlock(block::Y_dx_ddot, n, np, Expanded(Yd_ddot), "d²/dt² Y_dx"),
+          OutputBlock(block::Phi_v_hat, np, 1, Phi, "estimate Φ̂_v, eq. (30) integrated by parts"),
+          OutputBlock(block::q_md, n, 1, q_md, "desired actuator position, eq. (28)")};
 }
 
 void LinkDesign::Forbid(Implementability& proof) const {
@@ -138,7 +140,7 @@ void LinkDesign::Forbid(Implementability& proof) const {
 void LinkDesign::CancelPhiDrift(Dag& dag, Dag::Direction& drift, const Implementability& proof) const {
   for (size_t c = 0; c < Phi.size(); ++c) {
     const ex dphi = dag.Derivative(Phi[c], drift);
-    proof.Require("a", {dphi});  // the drift of Φ̂_v enters q̇_md's drift
+    proof.Require(block::a, {dphi});  // the drift of Φ̂_v enters q̇_md's drift
     if (!dag.Expand(dphi).expand().is_zero())
       throw std::runtime_error("integration by parts of eq. (30) does not cancel in entry " + std::to_string(c));
     if (dag.IsNode(Phi[c])) dag.SetDerivative(drift, Phi[c], 0);

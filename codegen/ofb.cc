@@ -1,6 +1,7 @@
 #include "codegen/ofb.h"
 
 #include "codegen/link_design.h"
+#include "core/block_names.h"
 
 namespace rlfj {
 
@@ -13,24 +14,26 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   const int n = L.n, p = L.p;
   ControllerDerivation d = L.NewDerivation();
   const auto rho = NumberedSymbols("rho", n), x2_hat = NumberedSymbols("x2_hat", n);
-  d.states = {L.InputBlockOf("p"), L.InputBlockOf("w"),
-              InputBlock("rho", rho, "observer auxiliary state ϱ, eq. (86) corrected; x̂1 = ϱ − K_m e (88)"),
-              InputBlock("x2_hat", x2_hat, "observer estimate x̂2 of the actuator velocity q̇_m, eq. (87)")};
+  // The state layout, declared once: each block's derivative and initial
+  // value are set below as they are derived.
+  d.states = {L.InputBlockOf(block::p), L.InputBlockOf(block::w),
+              InputBlock(block::rho, rho, "observer auxiliary state ϱ, eq. (86) corrected; x̂1 = ϱ − K_m e (88)"),
+              InputBlock(block::x2_hat, x2_hat, "observer estimate x̂2 of the actuator velocity q̇_m, eq. (87)")};
   const symbol ks("ks"), kn7("kn7"), kn8("kn8");
   const auto J = NumberedSymbols("J", n), B = NumberedSymbols("B", n), Km = NumberedSymbols("Km", n);
-  d.gains = {L.InputBlockOf("k"),
-             L.InputBlockOf("Psi"),
-             L.InputBlockOf("alpha1"),
-             L.InputBlockOf("alpha2"),
-             L.InputBlockOf("alpha3"),
-             InputBlock("k_s", {ks}, "control gain k_s, eqs. (89), (91)"),
-             InputBlock("k_n7", {kn7}, "nonlinear damping gain of x_2d, eq. (91)"),
-             InputBlock("k_n8", {kn8}, "nonlinear damping gain of u, eq. (89)"),
-             InputBlock("J", J, "known actuator inertia J (exact model knowledge of the actuator, Section 5)"),
-             InputBlock("B", B, "known actuator damping B"),
-             InputBlock("K_m", Km, "known joint stiffness K_m"),
-             L.InputBlockOf("Gamma"),
-             L.InputBlockOf("Phi_v_hat0")};
+  d.gains = {L.InputBlockOf(block::k),
+             L.InputBlockOf(block::Psi),
+             L.InputBlockOf(block::alpha1),
+             L.InputBlockOf(block::alpha2),
+             L.InputBlockOf(block::alpha3),
+             InputBlock(block::k_s, {ks}, "control gain k_s, eqs. (89), (91)"),
+             InputBlock(block::k_n7, {kn7}, "nonlinear damping gain of x_2d, eq. (91)"),
+             InputBlock(block::k_n8, {kn8}, "nonlinear damping gain of u, eq. (89)"),
+             InputBlock(block::J, J, "known actuator inertia J (exact model knowledge of the actuator, Section 5)"),
+             InputBlock(block::B, B, "known actuator damping B"),
+             InputBlock(block::K_m, Km, "known joint stiffness K_m"),
+             L.InputBlockOf(block::Gamma),
+             L.InputBlockOf(block::Phi_v_hat0)};
   Implementability proof(dag);
   proof.Allow(d.qd_jet);
   proof.Allow(d.q);
@@ -100,35 +103,35 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   }
 
   d.u = u;
-  d.x_dot.insert(d.x_dot.end(), L.p_dot.begin(), L.p_dot.end());
-  d.x_dot.insert(d.x_dot.end(), L.w_dot.begin(), L.w_dot.end());
-  d.x_dot.insert(d.x_dot.end(), rho_dot.begin(), rho_dot.end());
-  d.x_dot.insert(d.x_dot.end(), x2_hat_dot.begin(), x2_hat_dot.end());
+  d.State(block::p).derivative = L.p_dot;
+  d.State(block::w).derivative = L.w_dot;
+  d.State(block::rho).derivative = rho_dot;
+  d.State(block::x2_hat).derivative = x2_hat_dot;
   // x(0): p = k e (e_f(0) = 0), w = −Y_dxᵀ e (Φ̂_v(0) = Phi_v_hat0), x̂1(0) = q(0)
   // (ϱ = q + K_m e), x̂2(0) = 0: the actuator assumed at rest at the link position.
-  for (int i = 0; i < n; ++i) d.x0.push_back(dag.Add(L.K[i] * e[i]));
+  for (int i = 0; i < n; ++i) d.State(block::p).initial.push_back(dag.Add(L.K[i] * e[i]));
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < p; ++j) d.x0.push_back(dag.Add(-L.Yd[i * p + j] * e[i]));
-  for (int i = 0; i < n; ++i) d.x0.push_back(dag.Add(d.q[i] + Km[i] * e[i]));
-  for (int i = 0; i < n; ++i) d.x0.push_back(0);
+    for (int j = 0; j < p; ++j) d.State(block::w).initial.push_back(dag.Add(-L.Yd[i * p + j] * e[i]));
+  for (int i = 0; i < n; ++i) d.State(block::rho).initial.push_back(dag.Add(d.q[i] + Km[i] * e[i]));
+  d.State(block::x2_hat).initial.assign(n, ex(0));
 
   d.intermediates = L.Intermediates();
   d.intermediates.insert(
       d.intermediates.end(),
-      {OutputBlock("Omega_1", n, 1, Omega1, "drift of q̇_md: q̇_md = Ω1 + Ω2 η, eq. (92)"),
-       OutputBlock("Omega_2", n, n, Omega2, "η coefficient of q̇_md, eq. (92)"),
-       OutputBlock("x1_hat", n, 1, x1_hat, "observer estimate x̂1 of q_m, eq. (88)"),
-       OutputBlock("eta_L", n, 1, eta_L, "η_L = q_md − x̂1"),
-       OutputBlock("x_2d", n, 1, x_2d, "desired observer velocity, eq. (91) corrected"),
-       OutputBlock("eta_a", n, 1, eta_a, "η_a = x_2d − x̂2, eq. (90)"),
-       OutputBlock("Omega_3", n, 1, Omega3, "drift of ẋ_2d: ẋ_2d = Ω3 + Ω4 η, eq. (93)"),
-       OutputBlock("Omega_4", n, n, Omega4, "η coefficient of ẋ_2d, eq. (93)"),
-       OutputBlock("u", n, 1, u, "control torque, eq. (89)")});
+      {OutputBlock(block::Omega_1, n, 1, Omega1, "drift of q̇_md: q̇_md = Ω1 + Ω2 η, eq. (92)"),
+       OutputBlock(block::Omega_2, n, n, Omega2, "η coefficient of q̇_md, eq. (92)"),
+       OutputBlock(block::x1_hat, n, 1, x1_hat, "observer estimate x̂1 of q_m, eq. (88)"),
+       OutputBlock(block::eta_L, n, 1, eta_L, "η_L = q_md − x̂1"),
+       OutputBlock(block::x_2d, n, 1, x_2d, "desired observer velocity, eq. (91) corrected"),
+       OutputBlock(block::eta_a, n, 1, eta_a, "η_a = x_2d − x̂2, eq. (90)"),
+       OutputBlock(block::Omega_3, n, 1, Omega3, "drift of ẋ_2d: ẋ_2d = Ω3 + Ω4 η, eq. (93)"),
+       OutputBlock(block::Omega_4, n, n, Omega4, "η coefficient of ẋ_2d, eq. (93)"),
+       OutputBlock(block::u, n, 1, u, "control torque, eq. (89)")});
 
-  proof.Require("Omega_1", Omega1);
+  proof.Require(block::Omega_1, Omega1);
   for (const auto& b : d.intermediates) proof.Require(b.name, b.values);
-  proof.Require("state derivative", d.x_dot);
-  proof.Require("initial state", d.x0);
+  proof.Require("state derivative", d.StateDerivative());
+  proof.Require("initial state", d.InitialState());
   return d;
 }
 

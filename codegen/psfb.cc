@@ -1,6 +1,7 @@
 #include "codegen/psfb.h"
 
 #include "codegen/link_design.h"
+#include "core/block_names.h"
 
 namespace rlfj {
 
@@ -17,46 +18,49 @@ ControllerDerivation DerivePsfb(SymbolicModel& m, const PsfbOptions& opt) {
              e21 = NumberedSymbols("eps21_", n), e22 = NumberedSymbols("eps22_", n),
              v01 = NumberedSymbols("v01_", n), v02 = NumberedSymbols("v02_", n);
   const auto thL_hat = NumberedSymbols("thL_hat", 3 * n), thf_hat = NumberedSymbols("thf_hat", 3 * n);
-  d.states = {L.InputBlockOf("p"),
-              L.InputBlockOf("w"),
-              InputBlock("eps_01", e01, "filter ε0, eq. (43)"),
-              InputBlock("eps_02", e02, "filter ε0, eq. (43)"),
-              InputBlock("eps_11", e11, "filter ε1, eq. (43)"),
-              InputBlock("eps_12", e12, "filter ε1, eq. (43)"),
-              InputBlock("eps_21", e21, "filter ε2, eq. (43)"),
-              InputBlock("eps_22", e22, "filter ε2, eq. (43)"),
-              InputBlock("v_01", v01, "filter v0, eq. (43)"),
-              InputBlock("v_02", v02, "filter v0, eq. (43)"),
-              InputBlock("theta_L_hat", thL_hat, "estimate of θ_L = (J_i, B_i, K_mi) per joint, eq. (61)"),
-              InputBlock("theta_f_hat", thf_hat, "estimate of θ_f = (B_i/J_i, K_mi/J_i, 1/J_i) per joint, eq. (73)")};
+  // The state layout, declared once: each block's derivative and initial
+  // value are set below as they are derived (ControllerDerivation::State).
+  d.states = {L.InputBlockOf(block::p),
+              L.InputBlockOf(block::w),
+              InputBlock(block::eps_01, e01, "filter ε0, eq. (43)"),
+              InputBlock(block::eps_02, e02, "filter ε0, eq. (43)"),
+              InputBlock(block::eps_11, e11, "filter ε1, eq. (43)"),
+              InputBlock(block::eps_12, e12, "filter ε1, eq. (43)"),
+              InputBlock(block::eps_21, e21, "filter ε2, eq. (43)"),
+              InputBlock(block::eps_22, e22, "filter ε2, eq. (43)"),
+              InputBlock(block::v_01, v01, "filter v0, eq. (43)"),
+              InputBlock(block::v_02, v02, "filter v0, eq. (43)"),
+              InputBlock(block::theta_L_hat, thL_hat, "estimate of θ_L = (J_i, B_i, K_mi) per joint, eq. (61)"),
+              InputBlock(block::theta_f_hat, thf_hat,
+                         "estimate of θ_f = (B_i/J_i, K_mi/J_i, 1/J_i) per joint, eq. (73)")};
   const auto& K = L.K;
   const auto kL = NumberedSymbols("kL", n), km = NumberedSymbols("km", n);
   const symbol kf1("kf1"), kf2("kf2"), kn2("kn2"), kn3("kn3"), kn4("kn4"), kn5("kn5"), kn6("kn6"), Jbar("J_bar"),
       Kmbar("K_m_bar");
   const auto GammaL = NumberedSymbols("GammaL", 3 * n), Gammaf = NumberedSymbols("Gammaf", 3 * n);
   const auto thL0 = NumberedSymbols("thL0_", 3 * n), thf0 = NumberedSymbols("thf0_", 3 * n);
-  d.gains = {L.InputBlockOf("k"),
-             L.InputBlockOf("Psi"),
-             InputBlock("k_L", kL, "diagonal control gain k_L, eq. (60)"),
-             InputBlock("k_m", km, "diagonal control gain k_m, eq. (72)"),
-             L.InputBlockOf("alpha1"),
-             L.InputBlockOf("alpha2"),
-             L.InputBlockOf("alpha3"),
-             InputBlock("k_f1", {kf1}, "filter gain k_f1, eq. (42)"),
-             InputBlock("k_f2", {kf2}, "filter gain k_f2, eq. (42)"),
-             InputBlock("k_n2", {kn2}, "nonlinear damping gain, eq. (60)"),
-             InputBlock("k_n3", {kn3}, "nonlinear damping gain, eq. (60)"),
-             InputBlock("k_n4", {kn4}, "nonlinear damping gain, eq. (60)"),
-             InputBlock("k_n5", {kn5}, "nonlinear damping gain, eq. (72)"),
-             InputBlock("k_n6", {kn6}, "nonlinear damping gain, eq. (72)"),
-             InputBlock("J_bar", {Jbar}, "bound J̄ of Assumption 2"),
-             InputBlock("K_m_bar", {Kmbar}, "bound K̄_m of Assumption 2"),
-             L.InputBlockOf("Gamma"),
-             InputBlock("Gamma_L", GammaL, "diagonal adaptation gain Γ_L, eq. (61)"),
-             InputBlock("Gamma_f", Gammaf, "diagonal adaptation gain Γ_f, eq. (73)"),
-             L.InputBlockOf("Phi_v_hat0"),
-             InputBlock("theta_L_hat0", thL0, "initial estimate θ̂_L(0)"),
-             InputBlock("theta_f_hat0", thf0, "initial estimate θ̂_f(0)")};
+  d.gains = {L.InputBlockOf(block::k),
+             L.InputBlockOf(block::Psi),
+             InputBlock(block::k_L, kL, "diagonal control gain k_L, eq. (60)"),
+             InputBlock(block::k_m, km, "diagonal control gain k_m, eq. (72)"),
+             L.InputBlockOf(block::alpha1),
+             L.InputBlockOf(block::alpha2),
+             L.InputBlockOf(block::alpha3),
+             InputBlock(block::k_f1, {kf1}, "filter gain k_f1, eq. (42)"),
+             InputBlock(block::k_f2, {kf2}, "filter gain k_f2, eq. (42)"),
+             InputBlock(block::k_n2, {kn2}, "nonlinear damping gain, eq. (60)"),
+             InputBlock(block::k_n3, {kn3}, "nonlinear damping gain, eq. (60)"),
+             InputBlock(block::k_n4, {kn4}, "nonlinear damping gain, eq. (60)"),
+             InputBlock(block::k_n5, {kn5}, "nonlinear damping gain, eq. (72)"),
+             InputBlock(block::k_n6, {kn6}, "nonlinear damping gain, eq. (72)"),
+             InputBlock(block::J_bar, {Jbar}, "bound J̄ of Assumption 2"),
+             InputBlock(block::K_m_bar, {Kmbar}, "bound K̄_m of Assumption 2"),
+             L.InputBlockOf(block::Gamma),
+             InputBlock(block::Gamma_L, GammaL, "diagonal adaptation gain Γ_L, eq. (61)"),
+             InputBlock(block::Gamma_f, Gammaf, "diagonal adaptation gain Γ_f, eq. (73)"),
+             L.InputBlockOf(block::Phi_v_hat0),
+             InputBlock(block::theta_L_hat0, thL0, "initial estimate θ̂_L(0)"),
+             InputBlock(block::theta_f_hat0, thf0, "initial estimate θ̂_f(0)")};
   Implementability proof(dag);
   proof.Allow(d.qd_jet);
   proof.Allow(d.q);
@@ -197,41 +201,44 @@ ControllerDerivation DerivePsfb(SymbolicModel& m, const PsfbOptions& opt) {
     thf_dot[c] = dag.Add(Gammaf[c] * s);
   }
 
-  // ---- outputs
-  d.u = u;
-  d.x_dot.insert(d.x_dot.end(), p_dot.begin(), p_dot.end());
-  d.x_dot.insert(d.x_dot.end(), w_dot.begin(), w_dot.end());
-  for (int f = 0; f < 7; ++f) d.x_dot.insert(d.x_dot.end(), fdot[f].begin(), fdot[f].end());
-  for (int i = 0; i < n; ++i) d.x_dot.push_back(dag.Add(-kf2 * v01[i] + u[i]));  // v̇02 = −k_f2 v01 + u
-  d.x_dot.insert(d.x_dot.end(), thL_dot.begin(), thL_dot.end());
-  d.x_dot.insert(d.x_dot.end(), thf_dot.begin(), thf_dot.end());
+  // ---- outputs: u, and each state block's derivative and initial value.
   // x(0): p(0) = k e(0) (so e_f(0) = 0), w(0) = −Y_dx(0)ᵀ e(0) (so Φ̂_v(0) = Φ̂_v0), filters at rest.
-  for (int i = 0; i < n; ++i) d.x0.push_back(dag.Add(K[i] * e[i]));
+  d.u = u;
+  const char* filters[8] = {block::eps_01, block::eps_02, block::eps_11, block::eps_12,
+                            block::eps_21, block::eps_22, block::v_01,   block::v_02};
+  d.State(block::p).derivative = p_dot;
+  d.State(block::w).derivative = w_dot;
+  for (int f = 0; f < 7; ++f) d.State(filters[f]).derivative = fdot[f];
+  for (int i = 0; i < n; ++i)  // v̇02 = −k_f2 v01 + u
+    d.State(block::v_02).derivative.push_back(dag.Add(-kf2 * v01[i] + u[i]));
+  d.State(block::theta_L_hat).derivative = thL_dot;
+  d.State(block::theta_f_hat).derivative = thf_dot;
+  for (int i = 0; i < n; ++i) d.State(block::p).initial.push_back(dag.Add(K[i] * e[i]));
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < p; ++j) d.x0.push_back(dag.Add(-Yd[i * p + j] * e[i]));
-  for (int f = 0; f < 8 * n; ++f) d.x0.push_back(0);
-  d.x0.insert(d.x0.end(), thL0.begin(), thL0.end());
-  d.x0.insert(d.x0.end(), thf0.begin(), thf0.end());
+    for (int j = 0; j < p; ++j) d.State(block::w).initial.push_back(dag.Add(-Yd[i * p + j] * e[i]));
+  for (const char* f : filters) d.State(f).initial.assign(n, ex(0));
+  d.State(block::theta_L_hat).initial.assign(thL0.begin(), thL0.end());
+  d.State(block::theta_f_hat).initial.assign(thf0.begin(), thf0.end());
 
   d.intermediates = L.Intermediates();
   d.intermediates.insert(d.intermediates.end(), {
-      OutputBlock("a", n, 1, a, "η-free part of q̇_md: q̇_md = a + Ω1 η"),
-      OutputBlock("Omega_1", n, n, Omega1, "η coefficient of q̇_md, eq. (58)"),
-      OutputBlock("Y_L", n, 3 * n, Y_L, "regressor of Y_L θ_L, eq. (56)"),
-      OutputBlock("eta_L", n, 1, eta_L, "η_L = q_md − q_m, eq. (23)"),
-      OutputBlock("u_m", n, 1, u_m, "embedded control, eq. (60)"),
-      OutputBlock("eta_m", n, 1, eta_m, "η_m = u_m − v02, eq. (59)"),
-      OutputBlock("Omega_2", n, 1, Omega2, "drift of η̇_m + u, eq. (70)"),
-      OutputBlock("Omega_3", n, n, Omega3, "η coefficient of η̇_m, eq. (70)"),
-      OutputBlock("Omega_4", n, n, Omega4, "r̃2 coefficient of η̇_m, eq. (70)"),
-      OutputBlock("Y_f", n, 3 * n, Y_f, "θ_f coefficient of η̇_m, eq. (70)"),
-      OutputBlock("u", n, 1, u, "control torque, eq. (72)")});
+      OutputBlock(block::a, n, 1, a, "η-free part of q̇_md: q̇_md = a + Ω1 η"),
+      OutputBlock(block::Omega_1, n, n, Omega1, "η coefficient of q̇_md, eq. (58)"),
+      OutputBlock(block::Y_L, n, 3 * n, Y_L, "regressor of Y_L θ_L, eq. (56)"),
+      OutputBlock(block::eta_L, n, 1, eta_L, "η_L = q_md − q_m, eq. (23)"),
+      OutputBlock(block::u_m, n, 1, u_m, "embedded control, eq. (60)"),
+      OutputBlock(block::eta_m, n, 1, eta_m, "η_m = u_m − v02, eq. (59)"),
+      OutputBlock(block::Omega_2, n, 1, Omega2, "drift of η̇_m + u, eq. (70)"),
+      OutputBlock(block::Omega_3, n, n, Omega3, "η coefficient of η̇_m, eq. (70)"),
+      OutputBlock(block::Omega_4, n, n, Omega4, "r̃2 coefficient of η̇_m, eq. (70)"),
+      OutputBlock(block::Y_f, n, 3 * n, Y_f, "θ_f coefficient of η̇_m, eq. (70)"),
+      OutputBlock(block::u, n, 1, u, "control torque, eq. (72)")});
 
   // ---- implementability proof
-  proof.Require("a", a);  // first, so that a broken drift is named as such
+  proof.Require(block::a, a);  // first, so that a broken drift is named as such
   for (const auto& b : d.intermediates) proof.Require(b.name, b.values);
-  proof.Require("state derivative", d.x_dot);
-  proof.Require("initial state", d.x0);
+  proof.Require("state derivative", d.StateDerivative());
+  proof.Require("initial state", d.InitialState());
   return d;
 }
 

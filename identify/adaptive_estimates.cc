@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/block_names.h"
+
 namespace rlfj::identify {
 namespace {
 
@@ -33,11 +35,11 @@ AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_p
       static_cast<size_t>(std::find(log.columns.begin(), log.columns.end(), log.time_column) - log.columns.begin());
   a.t = t_col < log.last_row.size() ? log.last_row[t_col] : log.t.back();
   Eigen::VectorXd v;
-  if ((a.has_theta_L = LastValues(log, "theta_L_hat", 3 * n, &v))) {
+  if ((a.has_theta_L = LastValues(log, block::theta_L_hat, 3 * n, &v))) {
     a.J_L.resize(n), a.B_L.resize(n), a.K_m_L.resize(n);
     for (int i = 0; i < n; ++i) a.J_L[i] = v[3 * i], a.B_L[i] = v[3 * i + 1], a.K_m_L[i] = v[3 * i + 2];
   }
-  if ((a.has_theta_f = LastValues(log, "theta_f_hat", 3 * n, &v))) {
+  if ((a.has_theta_f = LastValues(log, block::theta_f_hat, 3 * n, &v))) {
     a.J_f.resize(n), a.B_f.resize(n), a.K_m_f.resize(n);
     for (int i = 0; i < n; ++i) {
       const double inv_J = v[3 * i + 2];
@@ -47,7 +49,7 @@ AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_p
       a.K_m_f[i] = ok ? v[3 * i + 1] / inv_J : nan;
     }
   }
-  if ((a.has_Phi_v = p > 0 && LastValues(log, "Phi_v_hat", n * p, &v))) {
+  if ((a.has_Phi_v = p > 0 && LastValues(log, block::Phi_v_hat, n * p, &v))) {
     a.Phi_v = Eigen::Map<const Eigen::MatrixXd>(v.data(), p, n);
     a.theta_b.resize(p, n);
     for (int i = 0; i < n; ++i) a.theta_b.col(i) = (a.has_theta_L ? a.K_m_L[i] : nan) * a.Phi_v.col(i);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/block_names.h"
+
 namespace rlfj {
 
 ControllerStatus GeneratedControllerStatus(int code, const char* what) {
@@ -21,8 +23,8 @@ GeneratedController::GeneratedController(const RobotModel& robot, std::string_vi
     throw std::invalid_argument(std::string(kind) + " gains: expected " + std::to_string(info_.num_gains) +
                                 " values, got " + std::to_string(gains_.size()));
   cgains_.assign(gains_.begin(), gains_.end());
-  outputs_.push_back(GeneratedControllerInfo::Find(info_.intermediate_blocks, "Phi_v_hat"));
-  if (info_.kind == "ofb") outputs_.push_back(GeneratedControllerInfo::Find(info_.intermediate_blocks, "x1_hat"));
+  outputs_.push_back(GeneratedControllerInfo::Find(info_.intermediate_blocks, block::Phi_v_hat));
+  if (info_.kind == "ofb") outputs_.push_back(GeneratedControllerInfo::Find(info_.intermediate_blocks, block::x1_hat));
 }
 
 std::vector<std::string> GeneratedController::output_names() const {

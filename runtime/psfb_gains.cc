@@ -3,6 +3,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/block_names.h"
+
 namespace rlfj {
 namespace {
 
@@ -20,15 +22,15 @@ std::vector<double> PackGains(const RobotModel& robot, std::string_view kind, co
     std::vector<double> v;
     if (it != gains.end()) {
       v = it->second;
-    } else if (b.name == "J_bar") {
+    } else if (b.name == block::J_bar) {
       v = {robot.J_bar};
-    } else if (b.name == "K_m_bar") {
+    } else if (b.name == block::K_m_bar) {
       v = {robot.K_m_bar};
-    } else if (b.name == "J") {
+    } else if (b.name == block::J) {
       v = robot.J;
-    } else if (b.name == "B") {
+    } else if (b.name == block::B) {
       v = robot.B;
-    } else if (b.name == "K_m") {
+    } else if (b.name == block::K_m) {
       v = robot.K_m;
     } else if (IsInitialEstimate(b.name)) {
       v = {0.0};
@@ -77,12 +79,12 @@ std::vector<double> EmkGains(const RobotModel& robot, std::vector<double> packed
     const BlockInfo& b = GeneratedControllerInfo::Find(info.gain_blocks, name);
     for (int k = 0; k < b.size(); ++k) packed[b.offset + k] = values ? (*values)[k] : 0.0;
   };
-  set("Gamma", nullptr);
-  set("Gamma_L", nullptr);
-  set("Gamma_f", nullptr);
-  set("Phi_v_hat0", &truth.Phi_v);
-  set("theta_L_hat0", &truth.theta_L);
-  set("theta_f_hat0", &truth.theta_f);
+  set(block::Gamma, nullptr);
+  set(block::Gamma_L, nullptr);
+  set(block::Gamma_f, nullptr);
+  set(block::Phi_v_hat0, &truth.Phi_v);
+  set(block::theta_L_hat0, &truth.theta_L);
+  set(block::theta_f_hat0, &truth.theta_f);
   return packed;
 }
 

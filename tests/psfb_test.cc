@@ -9,6 +9,7 @@
 #include "codegen/description.h"
 #include "codegen/model.h"
 #include "codegen/psfb.h"
+#include "core/block_names.h"
 #include "runtime/generated_controller.h"
 #include "runtime/psfb_gains.h"
 #include "runtime/robot_model.h"
@@ -82,6 +83,36 @@ TEST(PsfbDerivation, RejectsAControllerThatUsesTheLinkVelocity) {
   }
   SymbolicModel ok = BuildModel(d);
   EXPECT_NO_THROW(DerivePsfb(ok));
+}
+
+// The state layout is declared once: x_dot and x(0) are the state blocks'
+// derivatives and initial values in block order, and a block left without
+// either (or with the wrong size) is a derivation error naming the block.
+TEST(PsfbDerivation, StateDerivativeAndInitialStateFollowTheDeclaredBlocks) {
+  const PlantDescription d = LoadDescription(std::string(RLFJ_SOURCE_DIR) + "/robots/imi2.yaml");
+  SymbolicModel m = BuildModel(d);
+  ControllerDerivation c = DerivePsfb(m);
+  size_t offset = 0;
+  const std::vector<GiNaC::ex> x_dot = c.StateDerivative(), x0 = c.InitialState();
+  for (const Block& b : c.states) {
+    ASSERT_EQ(b.derivative.size(), b.symbols.size()) << b.name;
+    for (size_t k = 0; k < b.symbols.size(); ++k) {
+      EXPECT_TRUE(x_dot[offset + k].is_equal(b.derivative[k])) << b.name << k;
+      EXPECT_TRUE(x0[offset + k].is_equal(b.initial[k])) << b.name << k;
+    }
+    offset += b.symbols.size();
+  }
+  EXPECT_EQ(offset, x_dot.size());
+  EXPECT_EQ(offset, 40u);  // 15n + np states for imi2 (n = 2, p = 5)
+  c.State(block::v_02).derivative.pop_back();
+  try {
+    c.StateDerivative();
+    FAIL() << "a state block with a missing derivative was accepted";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'v_02'"), std::string::npos) << e.what();
+  }
+  c.State(block::w).initial.clear();
+  EXPECT_THROW(c.InitialState(), std::logic_error);
 }
 
 TEST(GeneratedPsfb, ReportsTheTanhFilterLeavingItsDomainInsteadOfNaN) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/block_names.h"
+
 namespace rlfj {
 namespace {
 
@@ -34,10 +36,10 @@ FlowState Shifted(const ClosedLoopPoint& pt, const ClosedLoopEval<double>& ev, C
 
 Eigen::VectorXd TrueEta(const GeneratedControllerInfo& info, const ClosedLoopPoint& pt, const std::vector<double>& I) {
   const int n = static_cast<int>(pt.q.size());
-  const BlockInfo &e = GeneratedControllerInfo::Find(info.intermediate_blocks, "e"),
-                  &y = GeneratedControllerInfo::Find(info.intermediate_blocks, "y");
-  const double a1 = pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, "alpha1").offset],
-               a2 = pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, "alpha2").offset];
+  const BlockInfo &e = GeneratedControllerInfo::Find(info.intermediate_blocks, block::e),
+                  &y = GeneratedControllerInfo::Find(info.intermediate_blocks, block::y);
+  const double a1 = pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, block::alpha1).offset],
+               a2 = pt.gains[GeneratedControllerInfo::Find(info.gain_blocks, block::alpha2).offset];
   Eigen::VectorXd eta(n);
   for (int i = 0; i < n; ++i)
     eta[i] = (pt.jet[n + i] - pt.q_dot[i]) + a1 * std::tanh(I[e.offset + i]) + a2 * I[y.offset + i];

@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 #include <stdexcept>
 
+#include "core/block_names.h"
 #include "runtime/psfb_gains.h"
 #include "verify/closed_loop.h"
 #include "verify/flow_rates.h"
@@ -36,13 +37,13 @@ S V5(const RobotModel& r, const Layout& L, const std::vector<S>& q, const std::v
   std::vector<S> eta(n), theta(r.theta_true.begin(), r.theta_true.end()), M(n * n);
   S V = 0;
   for (int i = 0; i < n; ++i) {
-    const S e = jet[i] - q[i], y = at("y", i);
-    eta[i] = jet[n + i] - q_dot[i] + g("alpha1") * tanh(e) + g("alpha2") * y;  // (21)
+    const S e = jet[i] - q[i], y = at(block::y, i);
+    eta[i] = jet[n + i] - q_dot[i] + g(block::alpha1) * tanh(e) + g(block::alpha2) * y;  // (21)
     // ln cosh(e_f) = −½ ln(1 − y²) with y = Tanh(e_f).
-    V += g("Psi", i) * g("K_m", i) * (log(cosh(e)) - 0.5 * log(1.0 - y * y));
-    const S x1t = q_m[i] - at("x1_hat", i), x2t = q_m_dot[i] - x[L.S("x2_hat").offset + i];
-    V += 0.5 * x1t * x1t + 0.5 * g("J", i) / g("K_m", i) * x2t * x2t;
-    V += 0.5 * at("eta_a", i) * at("eta_a", i) + 0.5 * at("eta_L", i) * at("eta_L", i);
+    V += g(block::Psi, i) * g(block::K_m, i) * (log(cosh(e)) - 0.5 * log(1.0 - y * y));
+    const S x1t = q_m[i] - at(block::x1_hat, i), x2t = q_m_dot[i] - x[L.S(block::x2_hat).offset + i];
+    V += 0.5 * x1t * x1t + 0.5 * g(block::J, i) / g(block::K_m, i) * x2t * x2t;
+    V += 0.5 * at(block::eta_a, i) * at(block::eta_a, i) + 0.5 * at(block::eta_L, i) * at(block::eta_L, i);
   }
   if constexpr (std::is_same_v<S, double>)
     r.f.mass_matrix(q.data(), theta.data(), M.data());
@@ -50,13 +51,13 @@ S V5(const RobotModel& r, const Layout& L, const std::vector<S>& q, const std::v
     r.c.mass_matrix(q.data(), theta.data(), M.data());
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) V += 0.5 * eta[i] * M[i * n + j] * eta[j];
-  const BlockInfo& Phi = L.I("Phi_v_hat");
+  const BlockInfo& Phi = L.I(block::Phi_v_hat);
   const int p = Phi.size() / n;
   for (int c = 0; c < Phi.size(); ++c) {
-    const S gamma = g("Gamma", c);
+    const S gamma = g(block::Gamma, c);
     if (gamma == S(0)) continue;  // not adapted: Φ̃_c constant, no term (see the identity)
     const S tilde = Phi_true[c] - inter[Phi.offset + c];
-    V += 0.5 * g("K_m", c / p) / gamma * tilde * tilde;
+    V += 0.5 * g(block::K_m, c / p) / gamma * tilde * tilde;
   }
   return V;
 }
@@ -68,7 +69,7 @@ ClosedLoopPoint WithGains(const RobotModel& robot, const ClosedLoopPoint& pt, co
   const Layout L{robot.ofb};
   ClosedLoopPoint out = pt;
   out.gains = gains;
-  const BlockInfo &k = L.G("k"), &p = L.S("p");
+  const BlockInfo &k = L.G(block::k), &p = L.S(block::p);
   for (int i = 0; i < robot.dof; ++i) {
     const double e = pt.jet[i] - pt.q[i];
     out.x[p.offset + i] += (gains[k.offset + i] - pt.gains[k.offset + i]) * e;
@@ -102,8 +103,8 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
       const BlockInfo& b = L.I(name);
       return I[b.offset + r * b.cols + col];
     };
-    const double a1 = g("alpha1"), a2 = g("alpha2"), a3 = g("alpha3"), ks = g("k_s"), kn7 = g("k_n7"),
-                 kn8 = g("k_n8");
+    const double a1 = g(block::alpha1), a2 = g(block::alpha2), a3 = g(block::alpha3), ks = g(block::k_s), kn7 = g(block::k_n7),
+                 kn8 = g(block::k_n8);
     // V5 and its derivative along the flow, by complex step.
     const FlowSignals v5 = [&](const FlowState& s, const ClosedLoopEval<Cplx>& e) {
       return std::vector<Cplx>{V5<Cplx>(robot, L, s.q, s.q_dot, s.q_m, s.q_m_dot, s.x, s.jet, s.gains, e.inter, Phi_true)};
@@ -116,31 +117,31 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
     // The analysis' terms, each from its own formula.
     const Eigen::VectorXd eta = TrueEta(info, pt, I);
     Eigen::VectorXd th(n), y(n), etaL(n), etaa(n), x2t(n), x1t(n), Km(n), K(n), Psi(n), Bk(n), Jk(n);
-    Eigen::MatrixXd M(n, n), Vm(n, n), Om2(n, n), Om4(n, n), Yx(n, L.I("Y_dx").cols);
+    Eigen::MatrixXd M(n, n), Vm(n, n), Om2(n, n), Om4(n, n), Yx(n, L.I(block::Y_dx).cols);
     std::vector<double> Mv(n * n), Vmv(n * n);
     robot.f.mass_matrix(pt.q.data(), robot.theta_true.data(), Mv.data());
     robot.f.coriolis_matrix(pt.q.data(), pt.q_dot.data(), robot.theta_true.data(), Vmv.data());
     for (int i = 0; i < n; ++i) {
       th[i] = std::tanh(pt.jet[i] - pt.q[i]);
-      y[i] = at("y", i);
-      etaL[i] = at("eta_L", i);
-      etaa[i] = at("eta_a", i);
-      x1t[i] = pt.q_m[i] - at("x1_hat", i);
-      x2t[i] = pt.q_m_dot[i] - pt.x[L.S("x2_hat").offset + i];
-      Km[i] = g("K_m", i);
-      K[i] = g("k", i);
-      Psi[i] = g("Psi", i);
-      Bk[i] = g("B", i);
-      Jk[i] = g("J", i);
+      y[i] = at(block::y, i);
+      etaL[i] = at(block::eta_L, i);
+      etaa[i] = at(block::eta_a, i);
+      x1t[i] = pt.q_m[i] - at(block::x1_hat, i);
+      x2t[i] = pt.q_m_dot[i] - pt.x[L.S(block::x2_hat).offset + i];
+      Km[i] = g(block::K_m, i);
+      K[i] = g(block::k, i);
+      Psi[i] = g(block::Psi, i);
+      Bk[i] = g(block::B, i);
+      Jk[i] = g(block::J, i);
       for (int j = 0; j < n; ++j) {
         M(i, j) = Mv[i * n + j];
         Vm(i, j) = Vmv[i * n + j];
-        Om2(i, j) = at("Omega_2", i, j);
-        Om4(i, j) = at("Omega_4", i, j);
+        Om2(i, j) = at(block::Omega_2, i, j);
+        Om4(i, j) = at(block::Omega_4, i, j);
       }
-      for (int col = 0; col < Yx.cols(); ++col) Yx(i, col) = at("Y_dx", i, col);
+      for (int col = 0; col < Yx.cols(); ++col) Yx(i, col) = at(block::Y_dx, i, col);
     }
-    const BlockInfo& Phi = L.I("Phi_v_hat");
+    const BlockInfo& Phi = L.I(block::Phi_v_hat);
     const int p = Phi.size() / n;
     Eigen::VectorXd Phit(Phi.size()), Kmx(Phi.size());
     for (int k = 0; k < Phi.size(); ++k) {
@@ -176,7 +177,7 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
     // Entries with Γ_c = 0 are not adapted: their ηᵀK_m Y_dx Φ̃ stays in V̇5.
     bool gamma_positive = true;
     for (int k = 0; k < Phi.size(); ++k)
-      if (g("Gamma", k) == 0) {
+      if (g(block::Gamma, k) == 0) {
         gamma_positive = false;
         terms.push_back(eta[k / p] * Km[k / p] * Yx(k / p, k) * Phit[k]);
       }
@@ -194,7 +195,7 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
     if (lp.x > 0) c.zeta1 = std::max(c.zeta1, lp.chi / lp.x);
     c.m1 = std::min(c.m1, lp.m);
     c.gamma_positive = c.gamma_positive && gamma_positive;
-    const BlockInfo& kb = L.G("k");
+    const BlockInfo& kb = L.G(block::k);
     for (int i = 1; i < kb.size(); ++i) c.scalar_k = c.scalar_k && pt.gains[kb.offset + i] == pt.gains[kb.offset];
     out.points.push_back(lp);
   }
@@ -203,10 +204,10 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
     const ClosedLoopPoint& pt = points.front();
     auto g = [&](const char* name, int k = 0) { return pt.gains[L.G(name).offset + k]; };
     double psi_km = INFINITY;
-    for (int i = 0; i < n; ++i) psi_km = std::min(psi_km, g("Psi", i) * g("K_m", i));
-    c.k_n1 = c.zeta1 > 0 ? (g("k") * c.m1 - 1) / (c.zeta1 * c.zeta1) : INFINITY;
-    c.lhs = std::min({g("alpha1") * psi_km, g("alpha3") * psi_km, g("alpha2"), g("k_s")});
-    c.rhs = 1 / (g("alpha2") * c.k_n1) + 1 / g("k_n7") + 1 / g("k_n8");
+    for (int i = 0; i < n; ++i) psi_km = std::min(psi_km, g(block::Psi, i) * g(block::K_m, i));
+    c.k_n1 = c.zeta1 > 0 ? (g(block::k) * c.m1 - 1) / (c.zeta1 * c.zeta1) : INFINITY;
+    c.lhs = std::min({g(block::alpha1) * psi_km, g(block::alpha3) * psi_km, g(block::alpha2), g(block::k_s)});
+    c.rhs = 1 / (g(block::alpha2) * c.k_n1) + 1 / g(block::k_n7) + 1 / g(block::k_n8);
     c.beta = c.lhs - c.rhs;
     c.holds = c.scalar_k && c.gamma_positive && c.k_n1 > 0 && c.beta > 0;
   }
