@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "codegen/uniform.h"
+#include "core/uniform.h"
 #include "generated/puma560/model.hpp"
 #include "runtime/robot_model.h"
 #include "tests/kdl_chain.h"

@@ -10,7 +10,7 @@
 
 #include "codegen/emitter.h"
 #include "core/input_error.h"
-#include "codegen/uniform.h"
+#include "core/uniform.h"
 
 namespace rlfj {
 namespace {

@@ -84,11 +84,12 @@ add_library(rlfj_sim
   run_folder.cc
   scenario.cc
   simulator.cc
+  time_expression.cc
   trajectory.cc)
 target_include_directories(rlfj_sim PUBLIC ${RLFJ_SOURCE_ROOT})
 target_compile_definitions(rlfj_sim PRIVATE RLFJ_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rlfj_sim
   PUBLIC rlfj_runtime rlfj_core yaml-cpp
-  PRIVATE rlfj_codegen fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json
           SUNDIALS::cvode_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)

@@ -1,15 +1,10 @@
 #include "runtime/trajectory.h"
 
 #include <fmt/core.h>
-#include <ginac/ginac.h>
 
 #include <cmath>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 
-#include "codegen/description.h"
-#include "core/input_error.h"
 
 namespace rlfj {
 namespace {
@@ -175,179 +170,32 @@ void FourierTrajectory::Evaluate(std::complex<double> t, TrajectoryJet<std::comp
 
 // A straight-line program for one expression in t: each instruction writes
 // one register; common subexpressions share a register.
-struct ExpressionTrajectory::Program {
-  enum class Op { kConst, kT, kAdd, kMul, kPowInt, kPow, kSqrt, kSin, kCos, kTan, kExp, kLog, kSinh, kCosh, kTanh,
-                  kAsin, kAcos, kAtan, kAbs };
-  struct Instr {
-    Op op;
-    int a = -1, b = -1;
-    double value = 0;  // kConst
-    long n = 0;        // kPowInt
-  };
-  std::vector<Instr> code;
-
-  template <typename S>
-  S Run(S t) const {
-    std::vector<S> r(code.size());
-    for (size_t k = 0; k < code.size(); ++k) {
-      const Instr& in = code[k];
-      const S a = in.a >= 0 ? r[in.a] : S(0.0);
-      switch (in.op) {
-        case Op::kConst: r[k] = in.value; break;
-        case Op::kT: r[k] = t; break;
-        case Op::kAdd: r[k] = a + r[in.b]; break;
-        case Op::kMul: r[k] = a * r[in.b]; break;
-        case Op::kPowInt: r[k] = PowInt(a, in.n); break;
-        case Op::kPow: r[k] = std::pow(a, r[in.b]); break;
-        case Op::kSqrt: r[k] = std::sqrt(a); break;
-        case Op::kSin: r[k] = std::sin(a); break;
-        case Op::kCos: r[k] = std::cos(a); break;
-        case Op::kTan: r[k] = std::tan(a); break;
-        case Op::kExp: r[k] = std::exp(a); break;
-        case Op::kLog: r[k] = std::log(a); break;
-        case Op::kSinh: r[k] = std::sinh(a); break;
-        case Op::kCosh: r[k] = std::cosh(a); break;
-        case Op::kTanh: r[k] = std::tanh(a); break;
-        case Op::kAsin: r[k] = std::asin(a); break;
-        case Op::kAcos: r[k] = std::acos(a); break;
-        case Op::kAtan: r[k] = std::atan(a); break;
-        // |x| continued analytically from the real axis (complex step of |x|
-        // is then sign(x)), not the complex modulus.
-        case Op::kAbs: r[k] = Real(a) < 0 ? S(-a) : a; break;
-      }
-    }
-    return r.back();
-  }
-
-  static double Real(double x) { return x; }
-  static double Real(std::complex<double> x) { return x.real(); }
-  template <typename S>
-  static S PowInt(S x, long n) {
-    const bool invert = n < 0;
-    unsigned long m = static_cast<unsigned long>(invert ? -n : n);
-    S result = 1.0, base = x;
-    while (m) {
-      if (m & 1UL) result *= base;
-      base *= base;
-      m >>= 1;
-    }
-    return invert ? S(1.0) / result : result;
-  }
-};
-
-namespace {
-
-class ProgramCompiler {
- public:
-  using Program = ExpressionTrajectory::Program;
-  ProgramCompiler(const GiNaC::symbol& t, const ExpressionSource& src, Program* program)
-      : t_(t), src_(src), p_(program) {}
-
-  int Compile(const GiNaC::ex& e) {
-    if (const auto it = memo_.find(e); it != memo_.end()) return it->second;
-    const int reg = CompileNew(e);
-    memo_.emplace(e, reg);
-    return reg;
-  }
-
- private:
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw InputError(src_.file, src_.line, src_.key, what + " in '" + src_.text + "'");
-  }
-  int Emit(Program::Instr in) {
-    p_->code.push_back(in);
-    return static_cast<int>(p_->code.size()) - 1;
-  }
-  int Constant(double v) { return Emit({Program::Op::kConst, -1, -1, v, 0}); }
-
-  int CompileNew(const GiNaC::ex& e) {
-    using Op = Program::Op;
-    if (!e.has(t_)) {
-      const GiNaC::ex v = GiNaC::evalf(e);
-      if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-        Fail("constant subexpression '" + Str(e) + "' is not a real number");
-      return Constant(GiNaC::ex_to<GiNaC::numeric>(v).to_double());
-    }
-    if (GiNaC::is_a<GiNaC::symbol>(e)) return Emit({Op::kT});
-    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-      const Op op = GiNaC::is_a<GiNaC::add>(e) ? Op::kAdd : Op::kMul;
-      int acc = Compile(e.op(0));
-      for (size_t k = 1; k < e.nops(); ++k) acc = Emit({op, acc, Compile(e.op(k))});
-      return acc;
-    }
-    if (GiNaC::is_a<GiNaC::power>(e)) {
-      const GiNaC::ex base = e.op(0), expo = e.op(1);
-      if (GiNaC::is_a<GiNaC::numeric>(expo)) {
-        const GiNaC::numeric x = GiNaC::ex_to<GiNaC::numeric>(expo);
-        if (x.is_integer()) return Emit({Op::kPowInt, Compile(base), -1, 0, x.to_long()});
-        if (x == GiNaC::numeric(1, 2)) return Emit({Op::kSqrt, Compile(base)});
-        if (x == GiNaC::numeric(-1, 2)) return Emit({Op::kPowInt, Emit({Op::kSqrt, Compile(base)}), -1, 0, -1});
-      }
-      return Emit({Op::kPow, Compile(base), Compile(expo)});
-    }
-    if (GiNaC::is_a<GiNaC::function>(e)) {
-      static const std::map<std::string, Op> kFunctions = {
-          {"sin", Op::kSin},   {"cos", Op::kCos},   {"tan", Op::kTan},   {"exp", Op::kExp},   {"log", Op::kLog},
-          {"sinh", Op::kSinh}, {"cosh", Op::kCosh}, {"tanh", Op::kTanh}, {"asin", Op::kAsin}, {"acos", Op::kAcos},
-          {"atan", Op::kAtan}, {"abs", Op::kAbs}};
-      const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-      const auto it = kFunctions.find(name);
-      if (it == kFunctions.end() || e.nops() != 1) Fail("function '" + name + "' is not supported in trajectories");
-      return Emit({it->second, Compile(e.op(0))});
-    }
-    Fail("cannot evaluate '" + Str(e) + "'");
-  }
-
-  static std::string Str(const GiNaC::ex& e) {
-    std::ostringstream os;
-    os << e;
-    return os.str();
-  }
-
-  const GiNaC::symbol& t_;
-  const ExpressionSource& src_;
-  Program* p_;
-  std::map<GiNaC::ex, int, GiNaC::ex_is_less> memo_;
-};
-
-}  // namespace
-
 ExpressionTrajectory::ExpressionTrajectory(const std::vector<ExpressionSource>& joints) {
   if (joints.empty()) throw std::invalid_argument("expression trajectory: no joints");
-  // Real, so that GiNaC simplifies conjugate(t) (it appears in d|x|/dt).
-  const GiNaC::realsymbol t("t");
-  GiNaC::symtab table;
-  table["t"] = t;
-  for (const ExpressionSource& src : joints) {
-    text_.push_back(src.text);
-    GiNaC::ex e = ParseExpression(src.text, table, src.file, src.line, src.key);
-    for (int k = 0; k < 5; ++k) {
-      auto program = std::make_unique<Program>();
-      ProgramCompiler(t, src, program.get()).Compile(e);
-      programs_.push_back(std::move(program));
-      e = e.diff(t);
-    }
-  }
+  for (const ExpressionSource& src : joints) joints_.emplace_back(src);
 }
-
-ExpressionTrajectory::~ExpressionTrajectory() = default;
 
 std::string ExpressionTrajectory::description() const {
   std::string s;
-  for (size_t i = 0; i < text_.size(); ++i) s += (i ? "; q_d" : "q_d") + std::to_string(i + 1) + " = " + text_[i];
+  for (size_t i = 0; i < joints_.size(); ++i)
+    s += (i ? "; q_d" : "q_d") + std::to_string(i + 1) + " = " + joints_[i].text();
   return s;
 }
 
 void ExpressionTrajectory::Evaluate(double t, TrajectoryJet<double>* jet) const {
   Resize(dof(), jet);
-  for (int i = 0; i < dof(); ++i)
-    for (int k = 0; k < 5; ++k) (*jet)[k][i] = programs_[5 * i + k]->Run(t);
+  for (int i = 0; i < dof(); ++i) {
+    const TimeExpression::Jet<double> d = joints_[i].Evaluate(t);
+    for (int k = 0; k < 5; ++k) (*jet)[k][i] = d[k];
+  }
 }
 
 void ExpressionTrajectory::Evaluate(std::complex<double> t, TrajectoryJet<std::complex<double>>* jet) const {
   Resize(dof(), jet);
-  for (int i = 0; i < dof(); ++i)
-    for (int k = 0; k < 5; ++k) (*jet)[k][i] = programs_[5 * i + k]->Run(t);
+  for (int i = 0; i < dof(); ++i) {
+    const TimeExpression::Jet<std::complex<double>> d = joints_[i].Evaluate(t);
+    for (int k = 0; k < 5; ++k) (*jet)[k][i] = d[k];
+  }
 }
 
 }  // namespace rlfj

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "runtime/controller.h"
+#include "runtime/time_expression.h"
 
 namespace rlfj {
 
@@ -95,37 +96,19 @@ class FourierTrajectory final : public Trajectory {
   std::vector<FourierJoint> joints_;
 };
 
-// Where one joint's expression came from, for error messages.
-struct ExpressionSource {
-  std::string text;  // GiNaC syntax in the symbol t, e.g. "0.5*sin(2*t) + pi/4"
-  std::string file;
-  int line = 0;
-  std::string key;
-};
-
-// A user expression q_d,i(t) per joint, parsed by rlfj::ParseExpression and
-// differentiated four times symbolically by GiNaC. Each derivative is
-// compiled once into a straight-line program, so evaluation costs no GiNaC
-// work and is exact up to floating-point evaluation of the derivative.
+// A user expression q_d,i(t) per joint (TimeExpression: parsed once, its
+// derivatives by truncated Taylor arithmetic, exact up to rounding).
 class ExpressionTrajectory final : public Trajectory {
  public:
-  // Throws InputError (naming source file, line and key) for unparsable text,
-  // symbols other than t and pi, and functions the evaluator does not have
-  // (supported: sin cos tan exp log sqrt sinh cosh tanh asin acos atan abs,
-  // powers).
+  // Throws InputError (naming source file, line and key) as TimeExpression does.
   explicit ExpressionTrajectory(const std::vector<ExpressionSource>& joints);
-  ~ExpressionTrajectory() override;
-  int dof() const override { return static_cast<int>(text_.size()); }
+  int dof() const override { return static_cast<int>(joints_.size()); }
   std::string description() const override;
   void Evaluate(double t, TrajectoryJet<double>* jet) const override;
   void Evaluate(std::complex<double> t, TrajectoryJet<std::complex<double>>* jet) const override;
 
-  // The compiled form of one expression (defined in trajectory.cc).
-  struct Program;
-
  private:
-  std::vector<std::string> text_;
-  std::vector<std::unique_ptr<Program>> programs_;  // [joint * 5 + derivative order]
+  std::vector<TimeExpression> joints_;
 };
 
 }  // namespace rlfj

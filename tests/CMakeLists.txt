@@ -35,6 +35,7 @@ rlfj_add_test(description_test SOURCES description_test.cc LIBS rlfj_codegen)
 
 # Simulation runtime (issue 4).
 rlfj_add_test(trajectory_test SOURCES trajectory_test.cc LIBS rlfj_sim)
+rlfj_add_test(time_expression_test SOURCES time_expression_test.cc LIBS rlfj_sim)
 rlfj_add_test(plant_test SOURCES plant_test.cc LIBS rlfj_sim)
 rlfj_add_test(simulator_test SOURCES simulator_test.cc LIBS rlfj_sim)
 rlfj_add_test(scenario_test SOURCES scenario_test.cc LIBS rlfj_sim)

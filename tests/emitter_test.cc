@@ -11,7 +11,7 @@
 
 #include "codegen/description.h"
 #include "codegen/model.h"
-#include "codegen/uniform.h"
+#include "core/uniform.h"
 #include "generated/imi2/model.hpp"
 #include "runtime/robot_model.h"
 

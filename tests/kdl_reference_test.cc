@@ -21,7 +21,7 @@
 #include "codegen/codegen.h"
 #include "codegen/description.h"
 #include "codegen/model.h"
-#include "codegen/uniform.h"
+#include "core/uniform.h"
 #include "runtime/robot_model.h"
 #include "tests/kdl_chain.h"
 

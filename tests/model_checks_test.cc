@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "codegen/uniform.h"
+#include "core/uniform.h"
 #include "runtime/robot_model.h"
 
 namespace rlfj {

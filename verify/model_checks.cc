@@ -5,7 +5,7 @@
 #include <complex>
 #include <fmt/core.h>
 
-#include "codegen/uniform.h"
+#include "core/uniform.h"
 
 namespace rlfj {
 namespace {

@@ -1,5 +1,5 @@
-#ifndef RLFJ_CODEGEN_UNIFORM_H_
-#define RLFJ_CODEGEN_UNIFORM_H_
+#ifndef RLFJ_CORE_UNIFORM_H_
+#define RLFJ_CORE_UNIFORM_H_
 
 #include <cstdint>
 #include <random>
@@ -21,4 +21,4 @@ class Uniform {
 
 }  // namespace rlfj
 
-#endif  // RLFJ_CODEGEN_UNIFORM_H_
+#endif  // RLFJ_CORE_UNIFORM_H_
