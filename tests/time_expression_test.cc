@@ -64,14 +64,14 @@ std::vector<Case> Cases() {
          return std::array<double, 5>{std::atan(t), 1 / u, -2 * t / (u * u), (6 * t * t - 2) / (u * u * u),
                                       24 * t * (1 - t * t) / (u * u * u * u)};
        }},
-      {"asin(t/2)",
+      {"asin(t/4)",
        [](double t) {
-         const double x = t / 2, w = 1 - x * x;  // d/dx asin x = w^(-1/2), chain factor 1/2 per order
+         const double x = t / 4, w = 1 - x * x;  // d/dx asin x = w^(-1/2), chain factor 1/4 per order
          const double d1 = std::pow(w, -0.5), d2 = x * std::pow(w, -1.5), d3 = (1 + 2 * x * x) * std::pow(w, -2.5),
                       d4 = (9 * x + 6 * x * x * x) * std::pow(w, -3.5);
-         return std::array<double, 5>{std::asin(x), d1 / 2, d2 / 4, d3 / 8, d4 / 16};
+         return std::array<double, 5>{std::asin(x), d1 / 4, d2 / 16, d3 / 64, d4 / 256};
        }},
-      {"acos(t/2) + asin(t/2)", [](double) { return std::array<double, 5>{M_PI / 2, 0, 0, 0, 0}; }},
+      {"acos(t/4) + asin(t/4)", [](double) { return std::array<double, 5>{M_PI / 2, 0, 0, 0, 0}; }},
       {"tanh(t)",
        [](double t) {
          const double y = std::tanh(t), s = 1 - y * y;
