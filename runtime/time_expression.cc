@@ -153,7 +153,7 @@ class Parser {
     }
     if (name == "t") return Emit({Op::kT});
     if (name == "pi") return Emit({Op::kConst, -1, -1, std::numbers::pi});
-    Fail("unknown symbol '" + name + "' (a trajectory may use t and pi)", start);
+    Fail("undefined symbol '" + name + "' (a trajectory may use t and pi)", start);
   }
 
   int Binary(Op op, int a, int b) { return Emit({op, a, b}); }
