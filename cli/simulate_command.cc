@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/output_folder.h"
 #include "runtime/run_folder.h"
 #include "runtime/scenario.h"
 
@@ -93,7 +94,8 @@ std::string CompareRuns(const std::vector<std::string>& dirs) {
     std::ifstream in(dir + "/meta.json");
     if (!in) throw std::runtime_error(dir + "/meta.json: cannot open (not a run folder?)");
     const nlohmann::json m = nlohmann::json::parse(in);
-    const auto& j = m["summary"]["joints"];
+    static const nlohmann::json kNoJoints = nlohmann::json::array();  // a run that logged no row has no summary
+    const auto& j = m.contains("summary") ? m["summary"]["joints"] : kNoJoints;
     const auto& opt = m["options"];
     const std::string mode = opt["mode"] == "sampled"
                                  ? fmt::format("{:g} Hz {}", opt["sample_rate"].get<double>(),
@@ -102,8 +104,13 @@ std::string CompareRuns(const std::vector<std::string>& dirs) {
     auto cell = [&](size_t i, const char* key) {
       return i < j.size() ? fmt::format("{:.4g}", j[i][key].get<double>()) : std::string("-");
     };
+    // A failed run's status says why it stopped (e.g. the divergence guard's "diverged: |u1| > ...").
+    std::string status = m["status"].get<std::string>();
+    if (status != "ok" && !m.value("message", std::string()).empty())
+      for (const char c : ": " + m["message"].get<std::string>())
+        status += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
     t += fmt::format("| {} | {} | {} | {} | {:.4g} | {} | {} | {} | {} |\n", m["scenario"]["name"].get<std::string>(),
-                     m["controller"]["name"].get<std::string>(), mode, m["status"].get<std::string>(),
+                     m["controller"]["name"].get<std::string>(), mode, status,
                      m["t_reached"].get<double>(), cell(0, "max_abs_error_steady_state_deg"),
                      cell(1, "max_abs_error_steady_state_deg"), cell(0, "max_abs_u"), cell(1, "max_abs_u"));
     if (ff.empty() && m.contains("feedforward")) {
@@ -151,7 +158,7 @@ std::function<int()> AddSimulateCommand(CLI::App& app) {
     }
     if (!o->compare.empty()) {
       const std::string table = CompareRuns(o->run_dirs);
-      WriteFileAtomically(o->compare, table);
+      WriteOutputFile(o->compare, table);
       fmt::print("{}", table);
     }
     return 0;

@@ -4,13 +4,12 @@
 
 #include <filesystem>
 #include <fmt/core.h>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <unistd.h>
 
 #include "cli/scenario_gains.h"
 #include "core/input_error.h"
+#include "core/output_folder.h"
 #include "verify/gain_tuning.h"
 
 namespace rlfj::cli {
@@ -94,13 +93,7 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
         o->max_factor, o->max_factor, o->scenario, t.evaluations, t.start_radius, t.radius,
         t.continuous.rightmost.real(), t.continuous.rightmost.imag(), t.continuous.fastest);
     for (const auto& c : t.changes) header += "#   " + c + "\n";
-    const std::string tmp = o->out + ".tmp-" + std::to_string(::getpid());
-    {
-      std::ofstream f(tmp);
-      f << header << em.c_str() << "\n";
-      if (!f.flush()) throw std::runtime_error(tmp + ": write failed");
-    }
-    fs::rename(tmp, o->out);
+    WriteOutputFile(o->out, header + em.c_str() + "\n");
     std::cout << header;
     return t.radius < 1 ? 0 : 1;
   };

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "codegen/emitter.h"
+#include "core/output_folder.h"
 #include "codegen/ofb.h"
 #include "codegen/psfb.h"
 
@@ -299,26 +299,10 @@ void CheckOutputDir(const std::string& out_dir, bool force) {
 }
 
 void WriteOutputDir(const std::map<std::string, std::string>& files, const std::string& out_dir, bool force) {
-  CheckOutputDir(out_dir, force);
-  const fs::path out = fs::path(out_dir).lexically_normal();
-  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const std::string tag = "." + out.filename().string() + ".tmp-" + std::to_string(::getpid());
-  const fs::path tmp = parent / tag;
-  fs::remove_all(tmp);
-  fs::create_directory(tmp);
-  for (const auto& [name, text] : files) {
-    std::ofstream f(tmp / name, std::ios::binary);
-    f << text;
-    if (!f.flush()) {
-      fs::remove_all(tmp);
-      throw std::runtime_error((tmp / name).string() + ": write failed");
-    }
-  }
-  const fs::path old = parent / (tag + ".old");
-  if (fs::exists(out)) fs::rename(out, old);
-  fs::rename(tmp, out);
-  fs::remove_all(old);
+  OutputFolder folder(fs::path(out_dir).lexically_normal().string());
+  CheckOutputDir(out_dir, force);  // again, now that no other writer can change it
+  for (const auto& [name, text] : files) folder.WriteFile(name, text);
+  folder.Commit();
 }
 
 }  // namespace rlfj

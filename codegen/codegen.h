@@ -27,9 +27,9 @@ struct CodegenResult {
 // header, e.g. "robots/imi2.yaml". Deterministic: same input, same bytes.
 CodegenResult RenderRobot(const PlantDescription& desc, const std::string& source_label);
 
-// Writes `files` into `out_dir` atomically: everything goes to a sibling
-// temporary folder that then replaces `out_dir`. An existing `out_dir` that
-// was not written by rlfj codegen is only replaced when `force` is set.
+// Writes `files` into `out_dir` through an OutputFolder (locked, built
+// beside it, swapped in whole). An existing `out_dir` that was not written
+// by rlfj codegen is only replaced when `force` is set.
 // Throws when WriteOutputDir would refuse `out_dir` (checked before deriving).
 void CheckOutputDir(const std::string& out_dir, bool force);
 

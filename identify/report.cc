@@ -3,15 +3,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 
-#include "runtime/run_folder.h"
+#include "core/output_folder.h"
 
 namespace rlfj::identify {
 namespace {
 
-namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 // (value − reference)/|reference|; NaN when the reference is 0 or unknown.
@@ -257,18 +255,16 @@ std::string ReportMarkdown(const ReportInput& in) {
 }
 
 void WriteReport(const std::string& dir, const ReportInput& in, bool force) {
-  const fs::path path(dir);
-  if (fs::exists(path)) {
-    if (!fs::is_directory(path)) throw std::runtime_error(dir + " exists and is not a folder");
-    if (!fs::is_empty(path) && !force)
-      throw std::runtime_error(dir + " is not empty (--force replaces report.md and report.json there)");
-  }
-  fs::create_directories(path);
+  OutputFolder folder(dir);
+  if (!folder.TargetEmpty() && !force)
+    throw std::runtime_error(folder.target() + " is not empty (--force replaces report.md and report.json there)");
   // Render both before writing either, so that a failure leaves no half report.
   const std::string json = ReportJson(in).dump(2) + "\n";
   const std::string md = ReportMarkdown(in);
-  WriteFileAtomically((path / "report.json").string(), json);
-  WriteFileAtomically((path / "report.md").string(), md);
+  folder.WriteFile("report.json", json);
+  folder.WriteFile("report.md", md);
+  folder.KeepOtherEntries({"report.json", "report.md"});
+  folder.Commit();
 }
 
 }  // namespace rlfj::identify

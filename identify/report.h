@@ -40,10 +40,12 @@ nlohmann::json ReportJson(const ReportInput& in);
 // report.md: the same as tables.
 std::string ReportMarkdown(const ReportInput& in);
 
-// Writes dir/report.md and dir/report.json, each through a temporary file and
-// a rename (a reader never sees a half-written file), creating dir. Throws
-// std::runtime_error when dir exists and is not an empty folder, unless
-// force (then report.md and report.json are replaced and other files left).
+// Writes dir/report.md and dir/report.json through an OutputFolder (locked,
+// built beside dir and swapped in whole: a reader or a crash never sees one
+// new file beside an old one). Throws std::runtime_error when dir exists and
+// is not an empty folder, unless force (then report.md and report.json are
+// replaced and other files carried over), or is being written by another
+// process; WriteError when a file cannot be written (dir is then untouched).
 void WriteReport(const std::string& dir, const ReportInput& in, bool force);
 
 }  // namespace rlfj::identify

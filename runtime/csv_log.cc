@@ -12,20 +12,20 @@
 namespace rlfj {
 
 CsvLogWriter::CsvLogWriter(const std::string& path, double flush_seconds)
-    : file_(std::fopen(path.c_str(), "w")),
-      path_(path),
-      flush_seconds_(flush_seconds),
-      last_flush_(std::chrono::steady_clock::now()) {
-  if (!file_) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
+    : file_(path), flush_seconds_(flush_seconds), last_flush_(std::chrono::steady_clock::now()) {}
+
+CsvLogWriter::~CsvLogWriter() {
+  if (closed_ || buffer_.empty()) return;
+  try {
+    file_.Write(buffer_);
+  } catch (const WriteError&) {
+    // Destroyed while unwinding from another error, which is the one reported.
+  }
 }
 
-CsvLogWriter::~CsvLogWriter() { std::fclose(file_); }
-
 void CsvLogWriter::Begin(const std::vector<std::string>& columns) {
-  std::string line;
-  for (size_t i = 0; i < columns.size(); ++i) line += (i ? "," : "") + columns[i];
-  line += '\n';
-  std::fputs(line.c_str(), file_);
+  for (size_t i = 0; i < columns.size(); ++i) buffer_ += (i ? "," : "") + columns[i];
+  buffer_ += '\n';
   Flush();
 }
 
@@ -34,14 +34,21 @@ void CsvLogWriter::Row(const std::vector<double>& values) {
   for (size_t i = 0; i < values.size(); ++i)
     fmt::format_to(std::back_inserter(line), "{}{:.15g}", i ? "," : "", values[i]);
   line.push_back('\n');
-  std::fwrite(line.data(), 1, line.size(), file_);
+  buffer_.append(line.data(), line.size());
   const auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - last_flush_).count() >= flush_seconds_) Flush();
+  if (buffer_.size() >= 65536 || std::chrono::duration<double>(now - last_flush_).count() >= flush_seconds_) Flush();
 }
 
 void CsvLogWriter::Flush() {
-  std::fflush(file_);
+  file_.Write(buffer_);
+  buffer_.clear();
   last_flush_ = std::chrono::steady_clock::now();
+}
+
+void CsvLogWriter::Close() {
+  Flush();
+  closed_ = true;
+  file_.Close();
 }
 
 int LogTable::Find(const std::string& name) const {

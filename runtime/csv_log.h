@@ -2,33 +2,40 @@
 #define RLFJ_RUNTIME_CSV_LOG_H_
 
 #include <chrono>
-#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "core/checked_file.h"
 #include "runtime/simulator.h"
 
 namespace rlfj {
 
 // Streams a simulation log to a CSV file (header line, then one line per
-// row, 15 significant digits). The file is flushed at least every
-// `flush_seconds` of wall time and when the writer is destroyed, so a run that
-// stops (or is killed) leaves a readable file with every row up to then.
+// row, 15 significant digits). Rows are written out at least every
+// `flush_seconds` of wall time (and every 64 KiB), so a run that stops (or
+// is killed) leaves a readable file with every row up to then. Every write
+// is checked: a failure (a full disk) throws WriteError naming the file and
+// the reason, which stops the simulation instead of dropping rows.
 class CsvLogWriter final : public SimulationObserver {
  public:
-  // Throws std::runtime_error when the file cannot be created.
+  // Throws WriteError when the file cannot be created.
   explicit CsvLogWriter(const std::string& path, double flush_seconds = 0.5);
+  // Writes what is buffered, unchecked, unless Close() was called.
   ~CsvLogWriter() override;
   CsvLogWriter(const CsvLogWriter&) = delete;
   CsvLogWriter& operator=(const CsvLogWriter&) = delete;
 
   void Begin(const std::vector<std::string>& columns) override;
   void Row(const std::vector<double>& values) override;
+  // Writes the buffered rows (checked).
   void Flush();
+  // Flush(), fsync and a checked close.
+  void Close();
 
  private:
-  std::FILE* file_;
-  std::string path_;
+  CheckedFile file_;
+  std::string buffer_;
+  bool closed_ = false;
   double flush_seconds_;
   std::chrono::steady_clock::time_point last_flush_;
 };

@@ -15,7 +15,9 @@ namespace rlfj {
 // filter_estimates.png, link_estimates.png: Figs. 4-5) and the OFB observer's
 // error q_m − x̂1 (observer_error.png).
 // Returns an empty string on success, otherwise a warning (gnuplot missing
-// or failing); plots are never a reason to fail a run.
+// or failing); plots are never a reason to fail a run, but a failed write of
+// plots.gp throws WriteError like any other output. plots.gp names its files
+// relative to plots/, so the folder can be swapped in or moved.
 std::string WritePlots(const std::string& run_dir, const LogTable& log, int n, const std::string& title);
 
 }  // namespace rlfj

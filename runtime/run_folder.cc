@@ -9,8 +9,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <set>
 #include <stdexcept>
 
+#include "core/input_error.h"
+#include "core/output_folder.h"
 #include "runtime/csv_log.h"
 #include "runtime/plots.h"
 
@@ -29,17 +32,9 @@ struct PaperTableI {
 
 bool IsPaperRobot(const std::string& robot) { return robot == "imi2" || robot == "imi2_printed"; }
 
-const char* kOwnedEntries[] = {"log.csv", "meta.json", "meta.json.tmp", "summary.md", "summary.md.tmp", "plots"};
-
-void PrepareRunDir(const fs::path& dir, bool force) {
-  if (fs::exists(dir) && !fs::is_directory(dir)) throw std::runtime_error(dir.string() + " exists and is not a folder");
-  if (fs::exists(dir) && !fs::is_empty(dir)) {
-    if (!force)
-      throw std::runtime_error("run folder " + dir.string() + " is not empty; use --force to replace its results");
-    for (const char* e : kOwnedEntries) fs::remove_all(dir / e);
-  }
-  fs::create_directories(dir);
-}
+// What rlfj writes into a run folder; anything else a user put there is
+// carried over into the new folder.
+const std::set<std::string> kOwnedEntries = {"log.csv", "meta.json", "summary.md", "plots"};
 
 json Versions() {
   return {{"rlfj", RLFJ_VERSION},
@@ -58,6 +53,10 @@ json OptionsJson(const SimulationOptions& o) {
             {"rtol", o.rtol},
             {"atol", o.atol},
             {"max_steps", o.max_steps},
+            {"stop_when",
+             {{"max_abs_u", o.stop_when.max_abs_u},
+              {"max_abs_error", o.stop_when.max_abs_error},
+              {"max_wall_seconds", o.stop_when.max_wall_seconds}}},
             {"integrator", "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian"}};
   if (o.mode == SimulationMode::kSampledData) {
     if (o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint)
@@ -246,20 +245,11 @@ class RunObserver final : public SimulationObserver {
 
 }  // namespace
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  fs::rename(tmp, path);
-}
-
 RunOutcome RunScenario(const Scenario& s, const std::string& run_dir, const RunOptions& options) {
-  const fs::path dir(run_dir);
-  PrepareRunDir(dir, options.force);
+  OutputFolder folder(run_dir);
+  if (!folder.TargetEmpty() && !options.force)
+    throw std::runtime_error("run folder " + folder.target() + " is not empty; use --force to replace its results");
+  const fs::path dir(folder.path());
   const SimulationOptions& o = s.options;
   RunOutcome out;
   out.feedforward =
@@ -278,54 +268,69 @@ RunOutcome RunScenario(const Scenario& s, const std::string& run_dir, const RunO
                {"steady_state_window", s.steady_state_window},
                {"versions", Versions()},
                {"feedforward", FeedforwardJson(out.feedforward)}};
-  const std::string meta_path = (dir / "meta.json").string();
-  WriteFileAtomically(meta_path, meta.dump(2) + "\n");
+  // In the new folder while the run goes on, for a look at a long run.
+  folder.WriteFile("meta.json", meta.dump(2) + "\n");
 
   {
-    CsvLogWriter csv((dir / "log.csv").string());
+    CsvLogWriter csv(folder.Path("log.csv"));
     RunObserver observer(&csv, options, o.t0, o.t_final);
     try {
       const Plant plant(*s.robot, s.plant);
       out.result = Simulate(plant, *s.controller, *s.trajectory, s.initial, o, &observer);
+    } catch (const WriteError&) {
+      throw;  // the output cannot be written: stop, leave the previous folder as it is
+    } catch (const InputError&) {
+      throw;  // bad input: nothing is written
     } catch (const std::exception& e) {
       // Inconsistent inputs found by the simulator: still leave a complete run folder.
       out.result.ok = false;
       out.result.t_reached = o.t0;
       out.result.message = e.what();
     }
+    csv.Close();
   }
 
   const SimulationResult& r = out.result;
   meta["status"] = r.ok ? "ok" : "failed";
   meta["message"] = r.message;
+  if (!r.stopped_by.empty()) meta["stopped_by"] = r.stopped_by;
   meta["t_reached"] = r.t_reached;
   meta["samples"] = r.samples;
   meta["wall_seconds"] = r.wall_seconds;
   meta["real_time_factor"] = r.wall_seconds > 0 ? (r.t_reached - o.t0) / r.wall_seconds : 0.0;
   meta["cvode"] = StatsJson(r);
 
-  const LogTable log = ReadLogCsv((dir / "log.csv").string());
+  const LogTable log = ReadLogCsv(folder.Path("log.csv"));
   if (!log.rows.empty()) {
     out.summary = SummariseLog(log, s.robot->dof, s.steady_state_window);
     out.has_summary = true;
     meta["summary"] = SummaryJson(out.summary);
   }
-  WriteFileAtomically(meta_path, meta.dump(2) + "\n");
-  WriteFileAtomically((dir / "summary.md").string(), SummaryMarkdown(meta, out.has_summary ? &out.summary : nullptr));
-  if (s.plots && out.has_summary) out.plot_warning = WritePlots(run_dir, log, s.robot->dof, s.name);
+  folder.WriteFile("meta.json", meta.dump(2) + "\n");
+  folder.WriteFile("summary.md", SummaryMarkdown(meta, out.has_summary ? &out.summary : nullptr));
+  if (s.plots && out.has_summary) out.plot_warning = WritePlots(dir.string(), log, s.robot->dof, s.name);
+  folder.KeepOtherEntries(kOwnedEntries);
+  folder.Commit();
   return out;
 }
 
 std::string RebuildReport(const std::string& run_dir, bool plots) {
-  const fs::path dir(run_dir);
+  OutputFolder folder(run_dir);
+  const fs::path dir(folder.target());
   const json meta = ReadJson(dir / "meta.json");
   const LogTable log = ReadLogCsv((dir / "log.csv").string());
   const int n = meta["robot"]["dof"].get<int>();
   RunSummary summary;
   if (!log.rows.empty()) summary = SummariseLog(log, n, meta["steady_state_window"].get<double>());
-  WriteFileAtomically((dir / "summary.md").string(), SummaryMarkdown(meta, log.rows.empty() ? nullptr : &summary));
-  if (!plots || log.rows.empty()) return "";
-  return WritePlots(run_dir, log, n, meta["scenario"]["name"].get<std::string>());
+  folder.WriteFile("summary.md", SummaryMarkdown(meta, log.rows.empty() ? nullptr : &summary));
+  // log.csv, meta.json and the user's files are carried over; plots are remade or, without plots, kept.
+  folder.KeepOtherEntries(plots && !log.rows.empty() ? std::set<std::string>{"summary.md", "plots"}
+                                                     : std::set<std::string>{"summary.md"});
+  std::string warning;
+  if (plots && !log.rows.empty())
+    warning = WritePlots(folder.path(), log, n, meta["scenario"]["name"].get<std::string>());
+  folder.Commit();
+  return warning;
 }
 
 }  // namespace rlfj

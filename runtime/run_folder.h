@@ -11,8 +11,10 @@
 namespace rlfj {
 
 struct RunOptions {
-  // Replace a non-empty run folder: the files rlfj writes there (log.csv,
-  // meta.json, summary.md, plots/) are removed first; other files are left.
+  // Replace a non-empty run folder. The new run is built beside it and
+  // swapped in only when complete (core/output_folder.h), so the previous
+  // results survive until then; files in it that rlfj does not write (other
+  // than log.csv, meta.json, summary.md, plots/) are carried over.
   bool force = false;
   // Called after each logged row with (t, t0, t_final); may be empty.
   std::function<void(double t, double t0, double t_final)> progress;
@@ -26,29 +28,27 @@ struct RunOutcome {
   std::string plot_warning;  // non-empty when the plots could not be made
 };
 
-// Runs `scenario` into `run_dir`:
+// Runs `scenario` into `run_dir`, through an OutputFolder (locked; built in
+// PARENT/.NAME.rlfj-new and swapped in when complete):
 //   log.csv     streamed while running (CsvLogWriter columns, see LogColumns)
 //   meta.json   scenario echo, versions, options, plant parameters, CVODE
-//               statistics, wall time, status; written atomically (temp file +
-//               rename) once with status "running" before the run and again at
-//               the end
+//               statistics, wall time, status (and stopped_by when the
+//               divergence guard stopped the run)
 //   summary.md  the paper's Table I layout, next to the paper's values for
 //               imi2, and what the trajectory requires (FeedforwardRequirement)
 //   plots/      tracking_error.png, deflection.png, torque.png (gnuplot)
 // A failed simulation is not an exception: result.ok is false, meta.json and
-// summary.md say why, and log.csv holds every row up to the failure. Throws
-// std::runtime_error when run_dir is a non-empty folder (without force) or
-// cannot be written.
+// summary.md say why, log.csv holds every row up to the failure, and the
+// folder is swapped in. Throws std::runtime_error when run_dir is a non-empty
+// folder (without force) or is being written by another process, and
+// WriteError when an output cannot be written (then run_dir is untouched).
 RunOutcome RunScenario(const Scenario& scenario, const std::string& run_dir, const RunOptions& options);
 
 // `rlfj report`: rebuilds summary.md and the plots of an existing run folder
-// from its log.csv and meta.json (also for a partial log of a failed run).
+// from its log.csv and meta.json (also for a partial log of a failed run),
+// through an OutputFolder like RunScenario.
 // Returns the plot warning (empty when the plots were made or not wanted).
 std::string RebuildReport(const std::string& run_dir, bool plots = true);
-
-// Writes `content` to `path` through `path`.tmp and a rename, so a reader
-// never sees a half-written file.
-void WriteFileAtomically(const std::string& path, const std::string& content);
 
 }  // namespace rlfj
 

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -130,11 +132,24 @@ void ReadTolerances(const YamlField& f, SimulationOptions* o) {
   }
 }
 
+// stop_when: {max_abs_u, max_abs_error, max_wall_seconds} (StopWhen), each positive and finite.
+void ReadStopWhen(const YamlField& f, StopWhen* w) {
+  f.CheckKeys({"max_abs_u", "max_abs_error", "max_wall_seconds"});
+  const std::pair<const char*, double*> keys[] = {
+      {"max_abs_u", &w->max_abs_u}, {"max_abs_error", &w->max_abs_error}, {"max_wall_seconds", &w->max_wall_seconds}};
+  for (const auto& [key, value] : keys) {
+    const YamlField v = f[key];
+    if (!v.present()) continue;
+    *value = v.AsPositive();
+    if (!std::isfinite(*value)) v.Fail("must be finite");
+  }
+}
+
 Scenario Parse(const YamlField& root, const std::string& text) {
   if (!root.node().IsMap()) root.Fail("expected a mapping at the top level");
   root.CheckKeys({"name", "description", "robot", "controller", "trajectory", "duration", "t0", "mode", "sample_rate",
                   "controller_discretisation", "inter_sample_method", "measurement", "torque_limit", "initial_state",
-                  "tolerances", "plant", "outputs"});
+                  "tolerances", "plant", "outputs", "stop_when"});
   Scenario s;
   s.file = root.file();
   s.source_text = text;
@@ -196,6 +211,7 @@ Scenario Parse(const YamlField& root, const std::string& text) {
   }
   if (root["initial_state"].present()) ReadInitialState(root["initial_state"], n, &s.initial);
   if (root["tolerances"].present()) ReadTolerances(root["tolerances"], &o);
+  if (root["stop_when"].present()) ReadStopWhen(root["stop_when"], &o.stop_when);
   const int states = 4 * s.robot->dof + ((o.mode == SimulationMode::kContinuous ||
                                           o.discretisation == ControllerDiscretisation::kExact)
                                              ? s.controller->num_states()

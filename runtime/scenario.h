@@ -49,6 +49,8 @@ namespace rlfj {
 //     theta: {t4: 0.8}                # by parameter name
 //     J: [..]                         # B, K_m likewise; one value or one per joint
 //   outputs: {log_rate: 100, steady_state_window: 10, plots: true}
+//   stop_when: {max_abs_u: 1e6, max_abs_error: 10, max_wall_seconds: 3600}  # divergence
+//                                     # guard (StopWhen); each positive and finite
 struct Scenario {
   std::string file;         // as given, for messages
   std::string source_text;  // the YAML, echoed into meta.json

@@ -54,6 +54,7 @@ class ClosedLoop {
   // the reason kept in error().
   int Rhs(double t, const double* X, double* X_dot) {
     if (stalled_) return -1;
+    if (WallTimeExceeded(t)) return -1;
     if (UsesTrajectory()) trajectory_.Evaluate(t, &jet_);
     if (!Field(t, jet_, X, X_dot, &u_, &xc_dot_)) return 1;
     for (int i = 0; i < size(); ++i)
@@ -88,6 +89,42 @@ class ClosedLoop {
   }
 
   const std::string& error() const { return error_; }
+
+  // The divergence guard: limits, and when the run started.
+  void SetGuard(const StopWhen& w, Clock::time_point start) {
+    guard_ = w;
+    start_ = start;
+  }
+  // Whether stop_when.max_wall_seconds has passed; the first time, sets
+  // stop_message and stopped_by. (Checked at every vector-field evaluation,
+  // because one output interval of a blow-up can take minutes.)
+  bool WallTimeExceeded(double t) {
+    if (!stopped_by.empty()) return true;
+    if (Seconds(Clock::now() - start_) <= guard_.max_wall_seconds) return false;
+    stop_message = fmt::format("stopped: wall time > {:g} s at t = {:.9g} s", guard_.max_wall_seconds, t);
+    stopped_by = "stop_when.max_wall_seconds";
+    return true;
+  }
+  // CVODE root functions of the guard (continuous mode), smooth in the state:
+  // g_i = max_abs_u² − u_i², g_n+i = max_abs_error² − e_i² (e = q_d − q). A
+  // root where g decreases is a limit being crossed.
+  int NumRoots() const { return 2 * n_; }
+  void Roots(double t, const double* X, double* g) {
+    trajectory_.Evaluate(t, &jet_);
+    u_.resize(static_cast<size_t>(n_));
+    xc_dot_.resize(static_cast<size_t>(nc_));
+    const ControllerStatus s = controller_.Evaluate(t, jet_, X, X + 2 * n_, X + 4 * n_, u_.data(), xc_dot_.data());
+    const double u2 = guard_.max_abs_u * guard_.max_abs_u, e2 = guard_.max_abs_error * guard_.max_abs_error;
+    for (int i = 0; i < n_; ++i) {
+      // A controller error or a non-finite value is reported elsewhere; it is no crossing.
+      g[i] = s.ok && std::isfinite(u_[i]) ? u2 - u_[i] * u_[i] : 1.0;
+      const double e = jet_[0][i] - X[i];
+      g[n_ + i] = std::isfinite(e) ? e2 - e * e : 1.0;
+    }
+  }
+
+  // Set when the guard stopped the run (see WallTimeExceeded).
+  std::string stop_message, stopped_by;
 
   // CVODE warned that t + h = t: the step has underflowed. If the controller
   // reported a status error since the last output, CVODE is creeping up to
@@ -151,6 +188,8 @@ class ClosedLoop {
   const bool integrate_controller_, held_;
   std::string error_;
   bool status_error_ = false, stalled_ = false;
+  StopWhen guard_;
+  Clock::time_point start_ = Clock::now();
   // Scratch, reused across calls.
   TrajectoryJet<double> jet_;
   TrajectoryJet<Complex> jet_c_;
@@ -164,6 +203,11 @@ int RhsFn(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
 
 int JacFn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
   return static_cast<ClosedLoop*>(data)->Jacobian(t, N_VGetArrayPointer(y), J);
+}
+
+int RootFn(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
+  static_cast<ClosedLoop*>(data)->Roots(t, N_VGetArrayPointer(y), g);
+  return 0;
 }
 
 // What CVODE's error handler writes to: the last error message, and the loop
@@ -263,6 +307,22 @@ class Integrator {
 
   void SetStopTime(double t) { Check(CVodeSetStopTime(mem_, t), "CVodeSetStopTime"); }
 
+  // The divergence guard's root functions (ClosedLoop::Roots); Advance then
+  // returns CV_ROOT_RETURN at a crossing, with state() there.
+  void EnableGuardRoots() {
+    Check(CVodeRootInit(mem_, loop_->NumRoots(), RootFn), "CVodeRootInit");
+    std::vector<int> falling(static_cast<size_t>(loop_->NumRoots()), -1);
+    Check(CVodeSetRootDirection(mem_, falling.data()), "CVodeSetRootDirection");
+  }
+  // The index of the root function found by the last CV_ROOT_RETURN.
+  int RootFound() const {
+    std::vector<int> found(static_cast<size_t>(loop_->NumRoots()));
+    CVodeGetRootInfo(mem_, found.data());
+    for (size_t i = 0; i < found.size(); ++i)
+      if (found[i] != 0) return static_cast<int>(i);
+    return 0;
+  }
+
   // Adds CVODE's counters since the last (re)initialisation to stats.
   void AddCounters(IntegratorStats* s) const {
     long v = 0;
@@ -340,6 +400,27 @@ bool AllFinite(const double* v, size_t n) {
   return true;
 }
 
+// The stop_when limits at one row (u: applied or, sampled, commanded torque;
+// e = q_d − q): on the first one exceeded, sets *message and *key.
+bool Diverged(const StopWhen& w, int n, double t, const double* u, const char* u_name, const double* e,
+              std::string* message, std::string* key) {
+  for (int i = 0; i < n; ++i)
+    if (std::abs(u[i]) > w.max_abs_u) {
+      *message = fmt::format("diverged: |{}{}| = {:.4g} > {:g} N m at t = {:.9g} s", u_name, i + 1, std::abs(u[i]),
+                             w.max_abs_u, t);
+      *key = "stop_when.max_abs_u";
+      return true;
+    }
+  for (int i = 0; i < n; ++i)
+    if (std::abs(e[i]) > w.max_abs_error) {
+      *message = fmt::format("diverged: |e{}| = {:.4g} > {:g} rad at t = {:.9g} s", i + 1, std::abs(e[i]),
+                             w.max_abs_error, t);
+      *key = "stop_when.max_abs_error";
+      return true;
+    }
+  return false;
+}
+
 void Validate(const Plant& plant, const Controller& controller, const Trajectory& trajectory,
               const SimulationOptions& o, int N) {
   const int n = plant.dof();
@@ -354,6 +435,9 @@ void Validate(const Plant& plant, const Controller& controller, const Trajectory
   for (double a : o.atol)
     if (!(a > 0)) throw std::invalid_argument("simulate: atol must be positive");
   if (o.max_steps < 1) throw std::invalid_argument("simulate: max_steps must be positive");
+  const StopWhen& w = o.stop_when;
+  for (double v : {w.max_abs_u, w.max_abs_error, w.max_wall_seconds})
+    if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument("simulate: stop_when limits must be positive and finite");
   if (o.mode == SimulationMode::kSampledData) {
     if (!(o.sample_rate > 0)) throw std::invalid_argument("simulate: sample_rate must be positive");
     if (!o.torque_limit.empty() && static_cast<int>(o.torque_limit.size()) != n)
@@ -428,12 +512,14 @@ struct RunContext {
   const SimulationOptions& o;
   SimulationObserver* observer;
   std::vector<double> x_plant0;
+  Clock::time_point start;
 };
 
 SimulationResult RunContinuous(const RunContext& c) {
   const int n = c.plant.dof(), nc = c.controller.num_states();
   SimulationResult r;
   ClosedLoop loop(c.plant, c.controller, c.trajectory, /*integrate_controller=*/true, /*held=*/false);
+  loop.SetGuard(c.o.stop_when, c.start);
   std::vector<double> X0 = c.x_plant0;
   std::vector<double> x_c(static_cast<size_t>(nc));
   TrajectoryJet<double> jet = c.trajectory.At(c.o.t0);
@@ -442,12 +528,14 @@ SimulationResult RunContinuous(const RunContext& c) {
 
   Integrator integ(&loop, c.o.t0, X0, c.o, InterSampleMethod::kBdfNewton);
   integ.SetStopTime(c.o.t_final);
+  integ.EnableGuardRoots();
   RowBuilder rows(n, false);
-  std::vector<double> u(static_cast<size_t>(n)), xc_dot(static_cast<size_t>(nc));
+  std::vector<double> u(static_cast<size_t>(n)), xc_dot(static_cast<size_t>(nc)), e(static_cast<size_t>(n));
   std::vector<double> ctrl_out(c.controller.output_names().size());
 
-  // Logs the state at t; false (with r.message) if it is not a valid state.
-  auto log = [&](double t, const double* X) {
+  // Logs the state at t; false (with r.message) if it is not a valid state
+  // or, with `guard`, exceeds a stop_when limit.
+  auto log = [&](double t, const double* X, bool guard = true) {
     c.trajectory.Evaluate(t, &jet);
     x_c.assign(X + 4 * n, X + 4 * n + nc);
     ControllerStatus s = c.controller.Evaluate(t, jet, X, X + 2 * n, x_c.data(), u.data(), xc_dot.data());
@@ -465,7 +553,8 @@ SimulationResult RunContinuous(const RunContext& c) {
       c.observer->Progress(t);
     }
     r.t_reached = t;
-    return true;
+    for (int i = 0; i < n; ++i) e[i] = jet[0][i] - X[i];
+    return !guard || !Diverged(c.o.stop_when, n, t, u.data(), "u", e.data(), &r.message, &r.stopped_by);
   };
 
   const long outputs = static_cast<long>(std::ceil((c.o.t_final - c.o.t0) / c.o.output_interval - 1e-9));
@@ -475,7 +564,22 @@ SimulationResult RunContinuous(const RunContext& c) {
     double t = 0;
     const int flag = integ.Advance(tout, &t, &r.stats);
     if (flag < 0) {
-      r.message = CvodeFailure(flag, t, integ, loop);
+      r.message = loop.stopped_by.empty() ? CvodeFailure(flag, t, integ, loop) : loop.stop_message;
+      r.stopped_by = loop.stopped_by;
+      ok = false;
+      break;
+    }
+    if (flag == CV_ROOT_RETURN) {
+      // A stop_when limit crossed between two output times: log the row there and stop.
+      const int root = integ.RootFound();
+      if (log(t, integ.state(), /*guard=*/false)) {
+        const bool torque = root < n;
+        const int i = torque ? root : root - n;
+        r.message = torque ? fmt::format("diverged: |u{}| > {:g} N m at t = {:.9g} s", i + 1, c.o.stop_when.max_abs_u, t)
+                           : fmt::format("diverged: |e{}| > {:g} rad at t = {:.9g} s", i + 1,
+                                         c.o.stop_when.max_abs_error, t);
+        r.stopped_by = torque ? "stop_when.max_abs_u" : "stop_when.max_abs_error";
+      }
       ok = false;
       break;
     }
@@ -493,13 +597,14 @@ SimulationResult RunSampled(const RunContext& c) {
   const bool exact = o.discretisation == ControllerDiscretisation::kExact;
   SimulationResult r;
   ClosedLoop loop(c.plant, c.controller, c.trajectory, /*integrate_controller=*/exact, /*held=*/true);
+  loop.SetGuard(o.stop_when, c.start);
   Sensor sensor(o.measurement);
   const double T = 1.0 / o.sample_rate;
   const long samples = static_cast<long>(std::ceil((o.t_final - o.t0) * o.sample_rate - 1e-9));
   const long decimation = std::max(1L, std::lround(o.output_interval * o.sample_rate));
 
   std::vector<double> q_meas(static_cast<size_t>(n)), q_m_meas(static_cast<size_t>(n));
-  std::vector<double> u_cmd(static_cast<size_t>(n)), u(static_cast<size_t>(n));
+  std::vector<double> u_cmd(static_cast<size_t>(n)), u(static_cast<size_t>(n)), e(static_cast<size_t>(n));
   std::vector<double> x_c(static_cast<size_t>(nc)), xc_dot(static_cast<size_t>(nc));
   std::vector<double> ctrl_out(c.controller.output_names().size());
   TrajectoryJet<double> jet = c.trajectory.At(o.t0);
@@ -537,9 +642,18 @@ SimulationResult RunSampled(const RunContext& c) {
       u[i] = o.torque_limit.empty() ? u_cmd[i] : std::clamp(u_cmd[i], -o.torque_limit[i], o.torque_limit[i]);
     r.t_reached = t_k;
     r.samples = k + 1;
-    if (log_row) {
+    for (int i = 0; i < n; ++i) e[i] = jet[0][i] - X[i];
+    const bool diverged = Diverged(o.stop_when, n, t_k, u_cmd.data(), o.torque_limit.empty() ? "u" : "u_cmd",
+                                   e.data(), &r.message, &r.stopped_by);
+    if (diverged && c.observer && !log_row)  // the last row of the partial log, outputs included
+      c.controller.Outputs(t_k, jet, q_meas.data(), q_m_meas.data(), x_c.data(), ctrl_out.data());
+    if (log_row || (diverged && c.observer)) {
       c.observer->Row(rows.Build(t_k, jet, X, u.data(), q_meas.data(), q_m_meas.data(), u_cmd.data(), x_c, ctrl_out));
       c.observer->Progress(t_k);
+    }
+    if (diverged || loop.WallTimeExceeded(t_k)) {
+      if (!diverged) r.message = loop.stop_message, r.stopped_by = loop.stopped_by;
+      break;
     }
     if (k == samples) {
       r.ok = true;
@@ -559,7 +673,8 @@ SimulationResult RunSampled(const RunContext& c) {
     const int flag = integ.Advance(t_next, &t, &r.stats);
     integ.AddCounters(&r.stats);
     if (flag < 0) {
-      r.message = CvodeFailure(flag, t, integ, loop);
+      r.message = loop.stopped_by.empty() ? CvodeFailure(flag, t, integ, loop) : loop.stop_message;
+      r.stopped_by = loop.stopped_by;
       break;
     }
   }
@@ -591,7 +706,7 @@ SimulationResult Simulate(const Plant& plant, const Controller& controller, cons
   Validate(plant, controller, trajectory, options, N);
   const auto start = Clock::now();
   RunContext c{plant, controller, trajectory, options, observer,
-               InitialPlantState(plant, trajectory.At(options.t0), initial)};
+               InitialPlantState(plant, trajectory.At(options.t0), initial), start};
   if (observer)
     observer->Begin(LogColumns(plant.dof(), options.mode, controller.state_names(), controller.output_names()));
   SimulationResult r = sampled ? RunSampled(c) : RunContinuous(c);

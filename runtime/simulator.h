@@ -77,6 +77,20 @@ struct MeasurementModel {
   std::uint64_t noise_seed = 1;        // std::mt19937_64 seed; runs are deterministic
 };
 
+// The divergence guard (scenario key stop_when): a run stops, as failed,
+// with the reason and every row up to then logged, as soon as one of these is
+// exceeded. Continuous mode checks |u| and |e| at every CVODE step (as root
+// functions, so the stop is at the crossing, not at the next log row);
+// sampled-data mode at every sample; the wall time is checked at every
+// vector-field evaluation. The defaults are far above what a run that tracks
+// needs (README: the shipped runs peak below 1e6 N m) and stop a blow-up
+// before CVODE spends minutes in it.
+struct StopWhen {
+  double max_abs_u = 1e6;          // any joint's torque (N m; N for a prismatic joint), u_cmd in sampled mode
+  double max_abs_error = 10;       // any joint's tracking error q_d − q (rad or m)
+  double max_wall_seconds = 3600;  // wall time of the simulation
+};
+
 struct SimulationOptions {
   SimulationMode mode = SimulationMode::kContinuous;
   double t0 = 0;
@@ -99,6 +113,8 @@ struct SimulationOptions {
   InterSampleMethod inter_sample_method = InterSampleMethod::kAdamsFixedPoint;
   MeasurementModel measurement;
   std::vector<double> torque_limit;  // |u_i| <= torque_limit[i]; empty: none
+
+  StopWhen stop_when;
 };
 
 // The plant's initial state; empty vectors mean "as on the desired motion":
@@ -129,6 +145,8 @@ struct IntegratorStats {
 struct SimulationResult {
   bool ok = false;
   std::string message;  // why it stopped (empty when ok)
+  // The stop_when key that stopped the run ("stop_when.max_abs_u", ...), or empty.
+  std::string stopped_by;
   double t_reached = 0;  // last time at which the state is known good
   long samples = 0;      // controller samples (sampled-data mode)
   IntegratorStats stats;
@@ -169,8 +187,10 @@ std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vecto
 // with options.inter_sample_method to t_k+1 after CVodeReInit at t_k (u
 // jumps there).
 //
-// Stops at the first CVODE failure, controller status error or non-finite
-// value, with result.ok = false and a message naming the time and cause;
+// Stops at the first CVODE failure, controller status error, non-finite
+// value or options.stop_when limit (then result.stopped_by names it, and the
+// message reads "diverged: |u1| = ... > 1e+06 N m at t = ... s"), with
+// result.ok = false and a message naming the time and cause;
 // rows up to then have been given to the observer. Throws
 // std::invalid_argument for inconsistent inputs (sizes, options).
 SimulationResult Simulate(const Plant& plant, const Controller& controller, const Trajectory& trajectory,

@@ -50,3 +50,9 @@ rlfj_add_test(adaptive_estimates_test SOURCES adaptive_estimates_test.cc LIBS rl
 rlfj_add_test(reference_values_test SOURCES reference_values_test.cc LIBS rlfj_identify)
 rlfj_add_test(report_test SOURCES report_test.cc LIBS rlfj_identify)
 rlfj_add_test(identify_command_test SOURCES identify_command_test.cc LIBS rlfj_identify)
+
+# Reliability of outputs (issue 10): the output folder, the divergence guard,
+# and fault injection (kill -9, write failures, concurrent writers).
+rlfj_add_test(output_folder_test SOURCES output_folder_test.cc LIBS rlfj_core)
+rlfj_add_test(stop_when_test SOURCES stop_when_test.cc LIBS rlfj_sim)
+rlfj_add_test(output_faults_test SOURCES output_faults_test.cc LIBS rlfj_sim rlfj_codegen nlohmann_json::nlohmann_json)
