@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -37,38 +38,54 @@ Names NamesOf(const std::string& target) {
 
 void Note(const std::string& message) { std::fprintf(stderr, "rlfj: note: %s\n", message.c_str()); }
 
+// Removes the lock file while still holding the lock (see AcquireLock), then releases it.
+void ReleaseLock(const std::string& lock, int fd) {
+  ::unlink(lock.c_str());
+  ::close(fd);
+}
+
 void CreateParent(const fs::path& parent) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw WriteError("cannot create folder", parent.string(), ec.value());
 }
 
-// An exclusive flock on the lock file, held until the descriptor is closed
-// (or the process dies). The holder's pid is written into it for the message
-// a second writer gets.
+// An exclusive flock on the lock file, held until ReleaseLock (or the
+// process dies). The holder's pid is written into it for the message a
+// second writer gets. The holder removes the file when it is done, so a
+// writer that locked a file which was removed meanwhile (its inode is no
+// longer the one at the path) tries again with a new one.
 int AcquireLock(const Names& n) {
   const std::string lock = n.lock.string();
-  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw WriteError("cannot create lock file", lock, errno);
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    const int err = errno;
-    char pid[32] = {};
-    const ssize_t got = ::pread(fd, pid, sizeof pid - 1, 0);
-    ::close(fd);
-    if (err != EWOULDBLOCK) throw WriteError("cannot lock", lock, err);
-    std::string holder = got > 0 ? std::string(pid, static_cast<size_t>(got)) : std::string();
-    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
-    throw std::runtime_error(n.target.string() + " is being written by another rlfj process" +
-                             (holder.empty() ? std::string() : " (pid " + holder + ")") +
-                             "; wait for it to finish or write elsewhere");
+  for (;;) {
+    const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) throw WriteError("cannot create lock file", lock, errno);
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      char pid[32] = {};
+      const ssize_t got = ::pread(fd, pid, sizeof pid - 1, 0);
+      ::close(fd);
+      if (err != EWOULDBLOCK) throw WriteError("cannot lock", lock, err);
+      std::string holder = got > 0 ? std::string(pid, static_cast<size_t>(got)) : std::string();
+      while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+      throw std::runtime_error(n.target.string() + " is being written by another rlfj process" +
+                               (holder.empty() ? std::string() : " (pid " + holder + ")") +
+                               "; wait for it to finish or write elsewhere");
+    }
+    struct stat locked {}, at_path {};
+    if (::fstat(fd, &locked) != 0 || ::stat(lock.c_str(), &at_path) != 0 || locked.st_ino != at_path.st_ino ||
+        locked.st_dev != at_path.st_dev) {
+      ::close(fd);  // removed by the writer before us after we opened it
+      continue;
+    }
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+      const int err = errno;
+      ReleaseLock(lock, fd);
+      throw WriteError("cannot write", lock, err);
+    }
+    return fd;
   }
-  const std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
-    const int err = errno;
-    ::close(fd);
-    throw WriteError("cannot write", lock, err);
-  }
-  return fd;
 }
 
 void Rename(const fs::path& from, const fs::path& to) {
@@ -127,6 +144,7 @@ void SyncTree(const fs::path& root) {
 OutputFolder::OutputFolder(const std::string& target) {
   const Names n = NamesOf(target);
   target_ = n.target.string();
+  lock_ = n.lock.string();
   staging_ = n.staging.string();
   trash_ = n.trash.string();
   CreateParent(n.parent);
@@ -139,7 +157,7 @@ OutputFolder::OutputFolder(const std::string& target) {
     if (!fs::create_directory(n.staging, ec) || ec)
       throw WriteError("cannot create folder", staging_, ec ? ec.value() : EEXIST);
   } catch (...) {
-    ::close(lock_fd_);
+    ReleaseLock(lock_, lock_fd_);
     throw;
   }
 }
@@ -149,7 +167,7 @@ OutputFolder::~OutputFolder() {
     std::error_code ec;
     fs::remove_all(staging_, ec);
   }
-  ::close(lock_fd_);
+  ReleaseLock(lock_, lock_fd_);
 }
 
 std::string OutputFolder::Path(const std::string& name) const { return (fs::path(staging_) / name).string(); }
@@ -228,10 +246,10 @@ void WriteOutputFile(const std::string& path, std::string_view content) {
   } catch (...) {
     std::error_code ec;
     fs::remove(n.staging, ec);
-    ::close(lock);
+    ReleaseLock(n.lock.string(), lock);
     throw;
   }
-  ::close(lock);
+  ReleaseLock(n.lock.string(), lock);
 }
 
 }  // namespace rlfj

@@ -14,7 +14,7 @@ namespace rlfj {
 // PARENT/NAME:
 //   - PARENT/.NAME.rlfj-lock is flock'ed for the writer's lifetime: a second
 //     writer of the same target fails at once (the kernel drops the lock when
-//     a process dies, also on kill -9);
+//     a process dies, also on kill -9); the writer removes the file when done;
 //   - the new folder is built in PARENT/.NAME.rlfj-new (same filesystem);
 //   - Commit() fsyncs it and swaps it in with one atomic exchange of the two
 //     names (renameat2 RENAME_EXCHANGE; where the filesystem lacks it: rename
@@ -53,7 +53,7 @@ class OutputFolder {
   void Commit();
 
  private:
-  std::string target_, staging_, trash_;
+  std::string target_, lock_, staging_, trash_;
   int lock_fd_ = -1;
   bool committed_ = false;
 };

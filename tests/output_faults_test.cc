@@ -53,13 +53,20 @@ Tree TreeOf(const fs::path& root) {
 }
 
 // A child process running `args` (args[0] is the executable), stdout and
-// stderr to `output`; with `file_size_limit` >= 0, RLIMIT_FSIZE is set (and
-// SIGXFSZ ignored) so that writes past it fail with EFBIG, as on a full disk.
-pid_t Spawn(const std::vector<std::string>& args, const std::string& output, long file_size_limit = -1) {
+// stderr to the file `output`, or to the pipe `pipe_fd` when it is >= 0; with
+// `file_size_limit` >= 0, RLIMIT_FSIZE is set (and SIGXFSZ ignored) so that
+// writes past it fail with EFBIG, as on a full disk. (A pipe is not limited,
+// so the command's messages are not cut.)
+pid_t Spawn(const std::vector<std::string>& args, const std::string& output, long file_size_limit = -1,
+            int pipe_fd = -1) {
   const pid_t pid = fork();
   if (pid == 0) {
-    FILE* out = std::freopen(output.c_str(), "w", stdout);
-    if (!out || dup2(fileno(stdout), STDERR_FILENO) < 0) _exit(127);
+    if (pipe_fd >= 0) {
+      if (dup2(pipe_fd, STDOUT_FILENO) < 0 || dup2(pipe_fd, STDERR_FILENO) < 0) _exit(127);
+    } else {
+      FILE* out = std::freopen(output.c_str(), "w", stdout);
+      if (!out || dup2(fileno(stdout), STDERR_FILENO) < 0) _exit(127);
+    }
     if (file_size_limit >= 0) {
       signal(SIGXFSZ, SIG_IGN);
       const rlimit lim{static_cast<rlim_t>(file_size_limit), static_cast<rlim_t>(file_size_limit)};
@@ -100,10 +107,17 @@ class OutputFaultsTest : public ::testing::Test {
   }
   // Runs to completion; exit code, output in *out.
   int Run(const std::vector<std::string>& args, std::string* out, long file_size_limit = -1) const {
-    const std::string log = (dir_ / "output.txt").string();
-    const int rc = Wait(Spawn(args, log, file_size_limit));
-    *out = Read(log);
-    return rc;
+    int fds[2];
+    if (pipe(fds) != 0) return -1;
+    const pid_t pid = Spawn(args, "", file_size_limit, fds[1]);
+    close(fds[1]);
+    out->clear();
+    char buffer[4096];
+    for (ssize_t got; (got = read(fds[0], buffer, sizeof buffer)) != 0;)
+      if (got > 0) out->append(buffer, static_cast<size_t>(got));
+      else if (errno != EINTR) break;
+    close(fds[0]);
+    return Wait(pid);
   }
   // Entries beside `target` other than the target and its lock file.
   std::vector<std::string> Leftovers(const fs::path& target) const {
@@ -119,7 +133,8 @@ class OutputFaultsTest : public ::testing::Test {
   // kill -9 trials: `commands` alternate (trial k runs commands[k % 2]) over
   // `target`, whose content after a complete run of command c is whole(c)
   // (a predicate on the folder). Each trial kills its command after a
-  // uniformly random delay in [0, 1.2 x the command's duration]; after each
+  // uniformly random delay in [0, 1.2 x the command's duration] (every other
+  // pair of trials in [0.8, 1.2] x, around the swap); after each
   // kill the target must be whole for the previous or the new command.
   // Returns {kills that left the previous output, kills that left the new}.
   template <typename Whole>
@@ -138,7 +153,8 @@ class OutputFaultsTest : public ::testing::Test {
     int previous = 0, kept_previous = 0, got_new = 0;
     for (int k = 0; k < trials; ++k) {
       const int c = (k + 1) % 2;  // trial 0 runs command 1 over command 0's output
-      std::uniform_real_distribution<double> delay(0.0, 1.2 * seconds[c]);
+      // Half the trials anywhere in the run, half near its end, where the output is written and swapped in.
+      std::uniform_real_distribution<double> delay(k % 4 < 2 ? 0.0 : 0.8 * seconds[c], 1.2 * seconds[c]);
       const pid_t pid = Spawn(commands[c], (dir_ / "killed.txt").string());
       std::this_thread::sleep_for(std::chrono::duration<double>(delay(rng)));
       kill(pid, SIGKILL);
@@ -278,6 +294,32 @@ TEST_F(OutputFaultsTest, KillDuringIdentifyLeavesTheEarlierOrTheNewReportWhole) 
   }
   ASSERT_NE(refs[0], refs[1]);
   KillTrials(commands, report, 24, [&](const fs::path& target, int c) { return Untimed(TreeOf(target)) == refs[c]; });
+
+  // Writes that fail (every file limited to 10 bytes, EFBIG): exit 1 naming
+  // the file and the reason, the earlier report intact, no temporary files.
+  // (Before issue 10: a 0-byte .tmp file was left and no reason given.)
+  const Tree before = TreeOf(report);
+  EXPECT_EQ(Run(commands[1], &out, 10), 1) << out;
+  EXPECT_NE(out.find("rlfj: error: cannot write " + (dir_ / ".report.rlfj-new").string()), std::string::npos) << out;
+  EXPECT_NE(out.find(": File too large"), std::string::npos) << out;
+  EXPECT_EQ(TreeOf(report), before);
+  EXPECT_TRUE(Leftovers(report).empty());
+}
+
+TEST_F(OutputFaultsTest, AFailingWriteOfTuneKeepsTheEarlierFile) {
+  const fs::path tuned = dir_ / "tuned.yaml";
+  std::ofstream(tuned) << "earlier: true\n";
+  std::string out;
+  EXPECT_EQ(Run({RLFJ_EXE, "tune", "scenarios/paper_imi2.yaml", "-o", tuned.string(), "--force"}, &out, 20), 1)
+      << out;
+  EXPECT_NE(out.find("rlfj: error: cannot write " + (dir_ / ".tuned.yaml.rlfj-new").string() + ": File too large"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(Read(tuned), "earlier: true\n");
+  EXPECT_TRUE(Leftovers(tuned).empty());
+  // Without the limit the same command replaces it.
+  EXPECT_EQ(Run({RLFJ_EXE, "tune", "scenarios/paper_imi2.yaml", "-o", tuned.string(), "--force"}, &out), 0) << out;
+  EXPECT_EQ(Read(tuned).rfind("# Written by: rlfj tune", 0), 0u);
 }
 
 // In-process: a full disk at any point of a run (every byte budget from the
