@@ -386,7 +386,10 @@ TEST_F(OutputFaultsTest, AFailingLogWriteStopsTheCommandAndKeepsTheEarlierRun) {
 
 TEST_F(OutputFaultsTest, ASecondWriterOfOneOutputFailsAtOnce) {
   const fs::path run = dir_ / "run";
-  const std::string slow = Put("slow.yaml", ScenarioText("slow_run", 30.0));
+  // Minutes of work (6 million samples), killed below: slow on any machine.
+  std::string slow_text = ScenarioText("slow_run", 60.0);
+  slow_text.replace(slow_text.find("outputs: {log_rate: 200"), 23, "mode: sampled\nsample_rate: 100000\noutputs: {log_rate: 10");
+  const std::string slow = Put("slow.yaml", slow_text);
   const std::string quick = Put("quick.yaml", ScenarioText("quick_run", 0.5));
   const pid_t first = Spawn({RLFJ_EXE, "simulate", slow, "-o", run.string()}, (dir_ / "first.txt").string());
   // Wait until the first writer holds the lock (its new folder exists).
