@@ -1,11 +1,14 @@
 #include "cli/eval_command.h"
 
+#include <cmath>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <set>
 
 #include "core/input_error.h"
+#include "core/json_scan.h"
 #include "runtime/psfb_gains.h"
 
 namespace rlfj::cli {
@@ -14,19 +17,49 @@ namespace {
 using Json = nlohmann::json;
 using OJson = nlohmann::ordered_json;
 
-std::vector<double> Numbers(const Json& v, const std::string& file, const std::string& key, size_t size) {
+// Where a key's value starts (line 1 when the point did not come from text).
+struct Where {
+  const std::string& file;
+  const JsonLines& lines;
+  int Line(const std::string& key) const {
+    const auto it = lines.find(key);
+    return it != lines.end() ? it->second : 1;
+  }
+  [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
+    throw InputError(file, Line(key), key, message);
+  }
+};
+
+std::vector<double> Numbers(const Json& v, const Where& w, const std::string& key, size_t size) {
   std::vector<double> out;
   if (v.is_number()) out.assign(size ? size : 1, v.get<double>());
   else if (v.is_array())
     for (const auto& x : v) {
-      if (!x.is_number()) throw InputError(file, 0, key, "expected numbers");
+      if (!x.is_number()) w.Fail(key, "expected numbers");
       out.push_back(x.get<double>());
     }
   else
-    throw InputError(file, 0, key, "expected a number or a list of numbers");
+    w.Fail(key, "expected a number or a list of numbers");
   if (size && out.size() != size)
-    throw InputError(file, 0, key, "expected " + std::to_string(size) + " values, got " + std::to_string(out.size()));
+    w.Fail(key, "expected " + std::to_string(size) + " values, got " + std::to_string(out.size()));
+  for (double x : out)
+    if (!std::isfinite(x) || std::abs(x) > kMaxPointMagnitude)
+      w.Fail(key, "every value must be finite and at most 1e15 in magnitude");
   return out;
+}
+
+// The input key whose largest |value| is largest: the likeliest cause of an
+// output that overflowed.
+std::string LargestInput(const std::map<std::string, std::vector<double>>& inputs, double* value) {
+  std::string key;
+  *value = -1;
+  for (const auto& [k, v] : inputs)
+    for (double x : v)
+      if (std::abs(x) > *value) {
+        *value = std::abs(x);
+        key = k;
+      }
+  return key;
 }
 
 OJson Block(const std::vector<double>& v, const BlockInfo& b) {
@@ -42,54 +75,78 @@ OJson Block(const std::vector<double>& v, const BlockInfo& b) {
 
 }  // namespace
 
+Json ParsePoint(const std::string& text, const std::string& file, JsonLines* lines) {
+  if (text.size() > (16u << 20)) throw InputError(file, 1, "", "file too large (more than 16 MiB)");
+  *lines = ScanJson(text, file, kMaxPointMagnitude);
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // e.byte is 1-based, the position just past where parsing stopped.
+    const std::string what = e.what();
+    throw InputError(file, LineOfOffset(text, e.byte > 0 ? e.byte - 1 : 0), "",
+                     "malformed JSON:" + what.substr(what.find(':') + 1));
+  } catch (const Json::exception& e) {
+    throw InputError(file, 1, "", std::string("malformed JSON: ") + e.what());
+  }
+}
+
 OJson EvaluateAt(const RobotModel& robot, const Json& point, const std::vector<std::string>& names,
-                 const std::string& file, const std::string& kind) {
+                 const std::string& file, const std::string& kind, const JsonLines& lines) {
+  const Where w{file, lines};
+  std::map<std::string, std::vector<double>> inputs;  // by key, for blaming a non-finite output
   const GeneratedControllerInfo* found = nullptr;
   try {
     found = &robot.Controller(kind);
   } catch (const std::invalid_argument& e) {
-    throw InputError(file, 0, "", e.what());
+    w.Fail("", e.what());
   }
   const GeneratedControllerInfo& info = *found;
   // Output feedback never reads q_m; it may be left out.
   const bool needs_q_m = kind != "ofb";
-  if (!point.is_object()) throw InputError(file, 0, "", "expected a JSON object");
+  if (!point.is_object()) w.Fail("", "expected a JSON object");
   const size_t n = robot.dof;
   static const std::set<std::string> kKeys = {"t", "q", "q_m", "qd_jet", "gains", "state"};
   for (const auto& [k, v] : point.items())
-    if (!kKeys.count(k)) throw InputError(file, 0, k, "unknown key (known: t, q, q_m, qd_jet, gains, state)");
+    if (!kKeys.count(k)) w.Fail(k, "unknown key (known: t, q, q_m, qd_jet, gains, state)");
   for (const char* k : {"q", "q_m", "qd_jet", "gains"})
     if (!point.contains(k) && (needs_q_m || std::string(k) != "q_m"))
-      throw InputError(file, 0, k, "missing required key");
-  const std::vector<double> q = Numbers(point["q"], file, "q", n),
-                            q_m = point.contains("q_m") ? Numbers(point["q_m"], file, "q_m", n)
+      w.Fail(k, "missing required key");
+  if (point.contains("t") && !(point["t"].is_number() && std::isfinite(point["t"].get<double>())))
+    w.Fail("t", "expected a finite number");
+  const std::vector<double> q = Numbers(point["q"], w, "q", n),
+                            q_m = point.contains("q_m") ? Numbers(point["q_m"], w, "q_m", n)
                                                         : std::vector<double>(n, 0.0);
+  inputs["q"] = q;
+  inputs["q_m"] = q_m;
   if (!point["qd_jet"].is_array() || point["qd_jet"].size() != 5)
-    throw InputError(file, 0, "qd_jet", "expected five rows: q_d and its first four time derivatives");
+    w.Fail("qd_jet", "expected five rows: q_d and its first four time derivatives");
   std::vector<double> jet;
   for (int k = 0; k < 5; ++k) {
-    const auto row = Numbers(point["qd_jet"][k], file, "qd_jet[" + std::to_string(k) + "]", n);
+    const std::string key = "qd_jet[" + std::to_string(k) + "]";
+    const auto row = Numbers(point["qd_jet"][k], w, key, n);
+    inputs[key] = row;
     jet.insert(jet.end(), row.begin(), row.end());
   }
   PsfbGainMap gains;
-  if (!point["gains"].is_object()) throw InputError(file, 0, "gains", "expected an object of gain blocks");
-  for (const auto& [k, v] : point["gains"].items()) gains[k] = Numbers(v, file, "gains." + k, 0);
+  if (!point["gains"].is_object()) w.Fail("gains", "expected an object of gain blocks");
+  for (const auto& [k, v] : point["gains"].items()) inputs["gains." + k] = gains[k] = Numbers(v, w, "gains." + k, 0);
   std::vector<double> packed;
   try {
     packed = PackGains(robot, kind, gains);
   } catch (const std::invalid_argument& e) {
-    throw InputError(file, 0, "gains", e.what());
+    w.Fail("gains", e.what());
   }
   std::vector<double> x(info.num_states);
   info.f.initial_state(jet.data(), q.data(), q_m.data(), packed.data(), x.data());
   if (point.contains("state")) {
-    if (!point["state"].is_object()) throw InputError(file, 0, "state", "expected an object of state blocks");
+    if (!point["state"].is_object()) w.Fail("state", "expected an object of state blocks");
     for (const auto& [k, v] : point["state"].items()) {
       const BlockInfo* b = nullptr;
       for (const auto& s : info.state_blocks)
         if (s.name == k) b = &s;
-      if (!b) throw InputError(file, 0, "state." + k, "unknown state block");
-      const auto vals = Numbers(v, file, "state." + k, b->size());
+      if (!b) w.Fail("state." + k, "unknown state block");
+      const auto vals = Numbers(v, w, "state." + k, b->size());
+      inputs["state." + k] = vals;
       std::copy(vals.begin(), vals.end(), x.begin() + b->offset);
     }
   }
@@ -104,6 +161,29 @@ OJson EvaluateAt(const RobotModel& robot, const Json& point, const std::vector<s
     return out;
   }
   info.f.derivative(jet.data(), q.data(), q_m.data(), x.data(), packed.data(), u.data(), x_dot.data());
+  // A non-finite result is an error naming the output and the input that
+  // most likely caused it, never a "null" beside status ok.
+  auto check = [&](const std::vector<double>& v, const std::vector<BlockInfo>& blocks, const std::string& what) {
+    for (const auto& b : blocks)
+      for (int k = 0; k < b.size(); ++k)
+        if (!std::isfinite(v[b.offset + k])) {
+          double big = 0;
+          const std::string culprit = LargestInput(inputs, &big);
+          w.Fail(culprit, what + " '" + b.name + "' (entry " + std::to_string(k) + ") is not finite at this point (" +
+                              std::to_string(v[b.offset + k]) + "); the largest input is '" + culprit +
+                              "' with magnitude " + std::to_string(big));
+        }
+  };
+  check(x, info.state_blocks, "the initial state");
+  check(inter, info.intermediate_blocks, "the intermediate");
+  check(x_dot, info.state_blocks, "x_dot");
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(u[i])) {
+      double big = 0;
+      const std::string culprit = LargestInput(inputs, &big);
+      w.Fail(culprit, "the output u[" + std::to_string(i) + "] is not finite at this point; the largest input is '" +
+                          culprit + "' with magnitude " + std::to_string(big));
+    }
   out["status"] = "ok";
   const std::set<std::string> wanted(names.begin(), names.end());
   std::set<std::string> known;
@@ -121,7 +201,7 @@ OJson EvaluateAt(const RobotModel& robot, const Json& point, const std::vector<s
     if (!known.count(w)) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError(file, 0, "--name", "no output '" + w + "' (known: " + list + ")");
+      throw InputError(file, 1, "--name", "no output '" + w + "' (known: " + list + ")");
     }
   return out;
 }
@@ -141,19 +221,27 @@ std::function<int()> AddEvalCommand(CLI::App& app) {
   cmd->add_option("--name", o->names, "output to print (repeatable; default all): q_md, Omega_1, u, x_dot, ...");
   return [o, cmd]() -> int {
     if (!*cmd) return -1;
-    Json point;
-    try {
-      if (o->point == "-") {
-        point = Json::parse(std::cin);
-      } else {
-        std::ifstream in(o->point);
-        if (!in) throw InputError(o->point, 0, "", "cannot open file");
-        point = Json::parse(in);
-      }
-    } catch (const Json::parse_error& e) {
-      throw InputError(o->point, 0, "", std::string("malformed JSON: ") + e.what());
+    std::string text;
+    if (o->point == "-") {
+      std::ostringstream ss;
+      ss << std::cin.rdbuf();
+      text = ss.str();
+    } else {
+      std::ifstream in(o->point, std::ios::binary);
+      if (!in) throw InputError(o->point, 1, "", "cannot open file");
+      std::ostringstream ss;
+      ss << in.rdbuf();
+      text = ss.str();
     }
-    std::cout << EvaluateAt(FindRobot(o->robot), point, o->names, o->point, o->kind).dump(2) << "\n";
+    JsonLines lines;
+    const Json point = ParsePoint(text, o->point, &lines);
+    const RobotModel* robot = nullptr;
+    try {
+      robot = &FindRobot(o->robot);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("<command line>", 1, "robot", e.what());
+    }
+    std::cout << EvaluateAt(*robot, point, o->names, o->point, o->kind, lines).dump(2) << "\n";
     return 0;
   };
 }

@@ -21,7 +21,12 @@ int main(int argc, char** argv) {
       rlfj::cli::AddSimulateCommand(app),
       rlfj::cli::AddIdentifyCommand(app),
   };
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // A bad command line is bad input like a bad file: exit 2 (help: 0).
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   return rlfj::cli::RunGuarded([&]() -> int {
     for (const auto& command : commands)
       if (const int rc = command(); rc >= 0) return rc;

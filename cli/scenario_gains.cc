@@ -3,50 +3,41 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/input_error.h"
+#include "core/yaml_field.h"
+#include "core/yaml_load.h"
 
 namespace rlfj::cli {
 
 ScenarioGains ReadScenarioGains(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, 0, "", "cannot open file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, e.mark.line + 1, "", "malformed YAML: " + e.msg);
-  }
-  auto line = [](const YAML::Node& n) { return n.Mark().line + 1; };
-  if (!root["robot"]) throw InputError(path, 0, "robot", "missing required key");
+  // The same strict reading as a scenario's (duplicate keys, UTF-8, bounds),
+  // though only three keys are used here.
+  const YamlField root = YamlField::Root(LoadYamlFileStrict(path), path);
+  const YamlField robot_key = root.Require("robot");
   const RobotModel* robot = nullptr;
   try {
-    robot = &FindRobot(root["robot"].as<std::string>());
+    robot = &FindRobot(robot_key.AsString());
   } catch (const std::invalid_argument& e) {
-    throw InputError(path, line(root["robot"]), "robot", e.what());
+    robot_key.Fail(e.what());
   }
-  const YAML::Node c = root["controller"];
-  if (!c || !c["gains"]) throw InputError(path, 0, "controller.gains", "missing required key");
-  const std::string name = c["name"] ? c["name"].as<std::string>() : "psfb";
+  const YamlField c = root.Require("controller");
+  const YamlField g = c.Require("gains");
+  const std::string name = c["name"].present() ? c["name"].AsString() : "psfb";
   if (name != "psfb" && name != "emk" && name != "ofb")
-    throw InputError(path, line(c["name"]), "controller.name",
-                     "gains can be analysed for psfb, emk and ofb, not '" + name + "'");
+    c["name"].Fail("gains can be analysed for psfb, emk and ofb, not '" + name + "'");
   const std::string kind = name == "ofb" ? "ofb" : "psfb";
+  if (!g.node().IsMap()) g.Fail("expected a mapping of gain blocks");
   PsfbGainMap gains;
-  for (const auto& kv : c["gains"]) {
-    const std::string key = kv.first.as<std::string>();
-    try {
-      gains[key] = kv.second.IsSequence() ? kv.second.as<std::vector<double>>() : std::vector<double>{kv.second.as<double>()};
-    } catch (const YAML::Exception&) {
-      throw InputError(path, line(kv.second), "controller.gains." + key, "expected a number or a list of numbers");
-    }
+  for (const std::string& key : g.Keys()) {
+    const YamlField v = g[key];
+    gains[key] = v.node().IsSequence() ? v.AsVector(v.node().size()) : std::vector<double>{v.AsDouble()};
   }
   std::vector<double> packed;
   try {
     packed = PackGains(*robot, kind, gains);
   } catch (const std::invalid_argument& e) {
-    throw InputError(path, line(c["gains"]), "controller.gains", e.what());
+    g.Fail(e.what());
   }
   return {robot, name, kind, gains, name == "emk" ? EmkGains(*robot, packed) : packed};
 }
-
 
 }  // namespace rlfj::cli

@@ -29,6 +29,13 @@ void Append(Inputs& v, const std::vector<GiNaC::symbol>& s, const std::string& a
 std::string Quote(const std::string& s) {
   std::string q = "\"";
   for (char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {  // a newline would end the literal (and the comment it is quoted in)
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\%03o", u);
+      q += esc;
+      continue;
+    }
     if (c == '"' || c == '\\') q += '\\';
     q += c;
   }

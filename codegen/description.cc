@@ -2,18 +2,27 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <set>
 #include <sstream>
 
+#include "codegen/expression_limits.h"
+#include "core/identifier.h"
 #include "core/input_error.h"
+#include "core/yaml_load.h"
 
 namespace rlfj {
 namespace {
 
-int LineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+int LineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 1; }
+
+// Physical constants of a description (masses, lengths, inertias, actuator
+// data): what a double can carry through the model with room to spare.
+constexpr double kMaxConstant = 1e15;
+constexpr double kMinConstant = 1e-30;
 
 class Reader {
  public:
@@ -24,7 +33,7 @@ class Reader {
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
                          const std::string& message) const {
     auto it = key_lines_.find(key);
-    const int line = it != key_lines_.end() ? it->second : (node ? LineOf(node) : 0);
+    const int line = it != key_lines_.end() ? it->second : (node ? LineOf(node) : 1);
     throw InputError(file_, line, key, message);
   }
 
@@ -34,7 +43,7 @@ class Reader {
     if (!map.IsMap()) Fail(map, where, "expected a mapping");
     std::set<std::string> seen;
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = kv.first.Scalar();
       if (!allowed.count(k)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -50,7 +59,7 @@ class Reader {
     YAML::Node n = map[k];
     if (!n) {
       auto it = key_lines_.find(where);
-      throw InputError(file_, it != key_lines_.end() ? it->second : 0, Join(where, k), "missing required key");
+      throw InputError(file_, it != key_lines_.end() ? it->second : 1, Join(where, k), "missing required key");
     }
     return n;
   }
@@ -71,7 +80,12 @@ class Reader {
     const GiNaC::ex v = GiNaC::evalf(e);
     if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
       Fail(n, key, "expected a real number, got '" + String(n, key) + "'");
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    if (!std::isfinite(d) || std::abs(d) > kMaxConstant)
+      Fail(n, key, "'" + String(n, key) + "' is out of range (|x| <= 1e15 for a physical constant)");
+    if (d != 0 && std::abs(d) < kMinConstant)
+      Fail(n, key, "'" + String(n, key) + "' is too small to be a physical constant (|x| >= 1e-30 or 0)");
+    return d;
   }
 
   GiNaC::ex Expr(const YAML::Node& n, const std::string& key, const GiNaC::symtab& table) const {
@@ -135,6 +149,15 @@ void ReadActuators(Reader& r, const YAML::Node& root, PlantDescription& d) {
   }
 }
 
+// A joint name ends up in generated C++ (kJointNames) and in log headers.
+std::string JointName(const Reader& r, const YAML::Node& n, const std::string& key, const PlantDescription& d) {
+  const std::string name = r.String(n, key);
+  if (const std::string why = IdentifierProblem(name); !why.empty()) r.Fail(n, key, "invalid joint name '" + name + "': " + why);
+  for (const auto& other : d.joint_names)
+    if (other == name) r.Fail(n, key, "joint name '" + name + "' is used twice");
+  return name;
+}
+
 GiNaC::symtab JointSymbols(PlantDescription& d) {
   GiNaC::symtab table;
   for (size_t i = 0; i < d.joint_names.size(); ++i) {
@@ -167,7 +190,7 @@ void ReadExplicit(Reader& r, const YAML::Node& root, PlantDescription& d) {
                          "controllers"});
   const YAML::Node joints = r.Require(root, "", "joints");
   if (!joints.IsSequence() || joints.size() == 0) r.Fail(joints, "joints", "expected a non-empty list of joint names");
-  for (size_t i = 0; i < joints.size(); ++i) d.joint_names.push_back(r.String(joints[i], Reader::Index("joints", i)));
+  for (size_t i = 0; i < joints.size(); ++i) d.joint_names.push_back(JointName(r, joints[i], Reader::Index("joints", i), d));
   const size_t n = d.joint_names.size();
   GiNaC::symtab table = JointSymbols(d);
 
@@ -175,10 +198,12 @@ void ReadExplicit(Reader& r, const YAML::Node& root, PlantDescription& d) {
   if (!params.IsMap() || params.size() == 0) r.Fail(params, "parameters", "expected a mapping name: value");
   for (const auto& kv : params) {
     Parameter p;
-    p.name = kv.first.as<std::string>();
+    p.name = kv.first.Scalar();
     const std::string key = "parameters." + p.name;
+    if (const std::string why = IdentifierProblem(p.name); !why.empty())
+      r.Fail(kv.first, key, "invalid parameter name: " + why);
     if (!std::regex_match(p.name, std::regex("[A-Za-z][A-Za-z0-9_]*")) || table.count(p.name) ||
-        p.name == "pi" || std::regex_match(p.name, std::regex("qd?[0-9]+")))
+        p.name == "pi" || p.name == "t" || std::regex_match(p.name, std::regex("qd?[0-9]+")) || IsAllowedFunction(p.name))
       r.Fail(kv.first, key, "invalid or reserved parameter name");
     if (kv.second.IsMap()) {
       r.CheckKeys(kv.second, key, {"value", "description"});
@@ -239,7 +264,7 @@ void ReadSerialChain(Reader& r, const YAML::Node& root, PlantDescription& d) {
     const YAML::Node l = links[i];
     const std::string key = Reader::Index("links", i);
     r.CheckKeys(l, key, {"name", "dh", "mass", "com", "inertia", "friction"});
-    d.joint_names.push_back(r.String(r.Require(l, key, "name"), key + ".name"));
+    d.joint_names.push_back(JointName(r, r.Require(l, key, "name"), key + ".name", d));
     const YAML::Node dh = r.Require(l, key, "dh");
     r.CheckKeys(dh, key + ".dh", {"a", "alpha", "d", "theta_offset"});
     DhRow row;
@@ -284,6 +309,23 @@ void ReadSerialChain(Reader& r, const YAML::Node& root, PlantDescription& d) {
   JointSymbols(d);
 }
 
+// Every number in a parsed expression (products of literals included:
+// 1e300*1e300 is one exact rational) must survive conversion to double, the
+// form generated code and evaluation use: no inf, no silent underflow to 0.
+void CheckCoefficients(const GiNaC::ex& e, const std::string& text, const std::string& file, int line,
+                       const std::string& key) {
+  static const GiNaC::numeric kBig = GiNaC::numeric(10).power(100), kSmall = GiNaC::numeric(1) / kBig;
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (!GiNaC::is_a<GiNaC::numeric>(*it)) continue;
+    const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(*it);
+    if (v.is_zero()) continue;
+    const GiNaC::numeric a = GiNaC::abs(v);
+    if (a > kBig || a < kSmall)
+      throw InputError(file, line, key,
+                       "in '" + text.substr(0, 80) + "': a number in it is outside 1e-100 <= |x| <= 1e100");
+  }
+}
+
 }  // namespace
 
 std::vector<double> PlantDescription::theta_values() const {
@@ -294,6 +336,24 @@ std::vector<double> PlantDescription::theta_values() const {
 
 GiNaC::ex ParseExpression(const std::string& text, const GiNaC::symtab& symbols,
                           const std::string& file, int line, const std::string& key) {
+  // Operands of powers are parsed once per top-level expression (a nested
+  // power would otherwise be re-checked at every level).
+  thread_local std::map<std::string, GiNaC::ex>* operands = nullptr;
+  std::map<std::string, GiNaC::ex> own;
+  struct Scope {
+    std::map<std::string, GiNaC::ex>*& slot;
+    bool mine;
+    ~Scope() {
+      if (mine) slot = nullptr;
+    }
+  } scope{operands, operands == nullptr};
+  if (scope.mine) operands = &own;
+  const std::string problem = ExpressionProblem(text, [&](const std::string& sub) {
+    auto it = operands->find(sub);
+    if (it == operands->end()) it = operands->emplace(sub, ParseExpression(sub, symbols, file, line, key)).first;
+    return it->second;
+  });
+  if (!problem.empty()) throw InputError(file, line, key, "in '" + text.substr(0, 80) + "': " + problem);
   // Decimal literals become exact rationals ("0.43" -> "(43/100)"), so that
   // sums do not depend on GiNaC's (run-dependent) operand order.
   static const std::regex kDecimal(R"((^|[^A-Za-z0-9_.])([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?)");
@@ -323,7 +383,11 @@ GiNaC::ex ParseExpression(const std::string& text, const GiNaC::symtab& symbols,
   table["pi"] = GiNaC::Pi;
   GiNaC::parser reader(table, /*strict=*/true);
   try {
-    return reader(out);
+    const GiNaC::ex e = reader(out);
+    CheckCoefficients(e, text, file, line, key);
+    return e;
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     std::string what = e.what();
     static const std::regex kUnknown(R"(symbol \"([^\"]+)\" not found)");
@@ -336,25 +400,16 @@ GiNaC::ex ParseExpression(const std::string& text, const GiNaC::symtab& symbols,
 }
 
 PlantDescription LoadDescription(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
   PlantDescription d;
   d.file = path;
-  d.source_text = ss.str();
+  const YAML::Node root = LoadYamlFileStrict(path, &d.source_text);
   Reader r(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(d.source_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(path, 0, "", "expected a mapping at the top level");
   try {
     d.name = r.String(r.Require(root, "", "name"), "name");
-    if (!std::regex_match(d.name, std::regex("[a-z][a-z0-9_]*")))
-      r.Fail(root["name"], "name", "must be a lower-case identifier ([a-z][a-z0-9_]*): it names a C++ namespace");
+    if (!std::regex_match(d.name, std::regex("[a-z][a-z0-9_]*")) || !IdentifierProblem(d.name).empty())
+      r.Fail(root["name"], "name",
+             "must be a lower-case identifier ([a-z][a-z0-9_]*, at most 64 characters, not a C++ keyword): it names a "
+             "C++ namespace and a folder");
     if (root["description"]) d.summary = r.String(root["description"], "description");
     const std::string form = r.String(r.Require(root, "", "form"), "form");
     if (form == "explicit") {
@@ -380,7 +435,7 @@ PlantDescription LoadDescription(const std::string& path) {
       d.controllers = {"psfb", "ofb"};
     }
   } catch (const YAML::Exception& e) {
-    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "invalid value: " + e.msg);
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 1, "", "invalid value: " + e.msg);
   }
   return d;
 }

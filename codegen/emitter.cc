@@ -379,6 +379,8 @@ class Printer {
 }  // namespace
 
 std::string DoubleLiteral(double v) {
+  // inf and nan are not C++ literals: a model with one is wrong, not emittable.
+  if (!std::isfinite(v)) throw std::runtime_error("codegen: a constant of the model is not finite (inf or nan)");
   char buf[64];
   if (v == std::floor(v) && std::abs(v) < 1e15) {
     std::snprintf(buf, sizeof buf, "%.1f", v);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/input_error.h"
+#include "core/number.h"
 
 namespace rlfj {
 namespace {
@@ -48,7 +49,7 @@ YamlField YamlField::Require(const std::string& k) const {
 std::vector<std::string> YamlField::Keys() const {
   std::vector<std::string> keys;
   if (node_.IsDefined() && node_.IsMap())
-    for (const auto& kv : node_) keys.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_) keys.push_back(kv.first.Scalar());
   return keys;
 }
 
@@ -57,7 +58,8 @@ void YamlField::Fail(const std::string& message) const { throw InputError(file_,
 void YamlField::CheckKeys(const std::set<std::string>& allowed) const {
   if (!node_.IsDefined() || !node_.IsMap()) Fail("expected a mapping (keys: " + List(allowed) + ")");
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) YamlField(kv.first, file_, key_, line_).Fail("a key must be a plain name");
+    const std::string k = kv.first.Scalar();
     if (!allowed.count(k))
       YamlField(kv.first, file_, key_.empty() ? k : key_ + "." + k, line_)
           .Fail("unknown key (allowed here: " + List(allowed) + ")");
@@ -70,16 +72,25 @@ std::string YamlField::AsString() const {
   return node_.as<std::string>();
 }
 
+std::string YamlField::AsLabel(std::size_t max_bytes) const {
+  const std::string s = AsString();
+  if (s.size() > max_bytes) Fail("too long (" + std::to_string(s.size()) + " bytes, at most " + std::to_string(max_bytes) + ")");
+  for (const unsigned char c : s)
+    if (c < 0x20 || c == 0x7f) Fail("must be one line of printable text (no newline, tab or control character)");
+  return s;
+}
+
 double YamlField::AsDouble() const {
   const std::string s = AsString();
-  double v = 0;
-  size_t used = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || !std::isfinite(v)) Fail("expected a finite number, got '" + s + "'");
+  const ParsedNumber p = ParseFiniteNumber(s);
+  if (!p.ok) Fail("expected a finite number, got '" + s + "' (" + p.error + ")");
+  if (std::abs(p.value) > kMaxMagnitude) Fail("|" + s + "| is above the largest accepted magnitude 1e15");
+  return p.value;
+}
+
+double YamlField::AsDoubleIn(double lo, double hi) const {
+  const double v = AsDouble();
+  if (!(v >= lo && v <= hi)) Fail("must be in " + RangeText(lo, hi) + ", got " + AsString());
   return v;
 }
 

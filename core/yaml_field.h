@@ -17,6 +17,10 @@ namespace rlfj {
 // line of the mapping it was looked up in.
 class YamlField {
  public:
+  // No number a user writes in a YAML input is larger than this: keys with a
+  // physical meaning have tighter bounds of their own (README schema).
+  static constexpr double kMaxMagnitude = 1e15;
+
   YamlField(YAML::Node node, std::string file, std::string key, int line);
   // The root of a document.
   static YamlField Root(const YAML::Node& root, const std::string& file);
@@ -41,7 +45,15 @@ class YamlField {
   void CheckKeys(const std::set<std::string>& allowed) const;
 
   std::string AsString() const;
+  // A one-line text of at most max_bytes bytes with no control characters
+  // (newline, tab, escape, DEL): names and titles that reach plots, reports
+  // and file headers.
+  std::string AsLabel(std::size_t max_bytes = 200) const;
+  // A finite decimal number with |x| <= kMaxMagnitude (ParseFiniteNumber:
+  // 1e400 overflows and is refused here, at its line, not turned into inf).
   double AsDouble() const;
+  // A finite number in [lo, hi] (the message gives the range).
+  double AsDoubleIn(double lo, double hi) const;
   double AsPositive() const;
   double AsNonNegative() const;
   long AsInteger() const;

@@ -8,6 +8,8 @@
 #include <string_view>
 
 #include "core/input_error.h"
+#include "core/number.h"
+#include "core/utf8.h"
 
 namespace rlfj::identify {
 namespace {
@@ -107,6 +109,8 @@ ExperimentLog ReadExperimentLog(const std::string& path, int dof, const LogColum
   std::string line;
   if (!std::getline(in, line) || Trim(line).empty())
     throw InputError(path, 1, "", "empty log: expected a header line of column names");
+  if (const std::size_t bad = FirstInvalidUtf8(line); bad != std::string::npos)
+    throw InputError(path, 1, "", "invalid UTF-8 in the header at column " + std::to_string(bad + 1));
   for (std::string_view f : SplitFields(line)) log.columns.emplace_back(f);
 
   log.time_column = spec.time;
@@ -160,16 +164,21 @@ ExperimentLog ReadExperimentLog(const std::string& path, int dof, const LogColum
       const int slot = wanted[c];
       if (slot < 0) continue;
       const std::string_view f = fields[c];
-      double v = 0;
-      const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-      if (ec != std::errc() || end != f.data() + f.size() || f.empty())
+      const std::string at = "column " + std::to_string(c + 1) + " (byte " +
+                             std::to_string(f.data() - line.data() + 1) + " of the line)";
+      const ParsedNumber p = ParseFiniteNumber(f);
+      if (!p.ok) {
+        std::string lower(f);
+        for (char& ch : lower) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+        const bool nonfinite = lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos ||
+                               p.error != "not a number";
         throw InputError(path, line_no, log.columns[c],
-                         "column " + std::to_string(c + 1) + ": '" + std::string(f) + "' is not a number");
-      if (!std::isfinite(v))
-        throw InputError(path, line_no, log.columns[c],
-                         "column " + std::to_string(c + 1) + ": " + std::string(f) +
-                             " (every t, q, q_m and u value must be finite)");
-      values[static_cast<size_t>(slot)].push_back(v);
+                         at + ": '" + std::string(f.substr(0, 40)) + "' " +
+                             (nonfinite ? "is not a finite double (every t, q, q_m and u value must be finite): " +
+                                              p.error
+                                        : "is not a number"));
+      }
+      values[static_cast<size_t>(slot)].push_back(p.value);
     }
     last_line = line;
     row_line.push_back(line_no);

@@ -78,6 +78,7 @@ add_library(rlfj_sim
   csv_log.cc
   feedforward.cc
   plant.cc
+  gnuplot_quote.cc
   plots.cc
   rigid_pd.cc
   run_summary.cc

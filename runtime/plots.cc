@@ -2,26 +2,46 @@
 
 #include <fmt/core.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 
+#include "runtime/gnuplot_quote.h"
+
+extern char** environ;
+
 namespace rlfj {
 namespace {
 
-// A gnuplot single-quoted string ('' is a literal quote).
-std::string Quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
+std::string Quote(const std::string& s) { return GnuplotQuote(s); }
 
-// A POSIX shell single-quoted word.
-std::string ShellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
+// Runs `gnuplot script` with stderr to `err`, without a shell: no text of
+// ours or of the user is ever parsed by one. Returns the exit status, or
+// 127 when gnuplot cannot be started.
+int RunGnuplot(const std::string& script, const std::string& err) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string program = "gnuplot", arg = script;
+  char* argv[] = {program.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return 127;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return 127;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 }  // namespace
@@ -85,8 +105,7 @@ std::string WritePlots(const std::string& run_dir, const LogTable& log, int n, c
   const fs::path script = dir / "plots.gp";
   std::ofstream(script) << gp;
   const fs::path err = dir / "gnuplot.err";
-  const std::string cmd = "gnuplot " + ShellQuote(script.string()) + " 2>" + ShellQuote(err.string());
-  const int rc = std::system(cmd.c_str());
+  const int rc = RunGnuplot(script.string(), err.string());
   if (rc != 0) {
     std::ifstream in(err);
     std::string first;

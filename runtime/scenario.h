@@ -1,6 +1,7 @@
 #ifndef RLFJ_RUNTIME_SCENARIO_H_
 #define RLFJ_RUNTIME_SCENARIO_H_
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,7 +49,35 @@ namespace rlfj {
 //   plant:                            # overrides of the true plant (mismatch studies)
 //     theta: {t4: 0.8}                # by parameter name
 //     J: [..]                         # B, K_m likewise; one value or one per joint
-//   outputs: {log_rate: 100, steady_state_window: 10, plots: true}
+//   outputs: {log_rate: 100, steady_state_window: 10, plots: true, max_log_bytes: 1e9}
+//
+// Every number is bounded (ScenarioLimits; the README's scenario schema
+// lists them per key).
+
+// The bounds of a scenario's numeric keys. Each keeps a run finite in time
+// and in output, and every value well inside double range (no inf, no
+// overflow when combined); they are far beyond any real experiment.
+struct ScenarioLimits {
+  static constexpr double kMaxDuration = 1e6;          // s: duration, |t0|, steady_state_window
+  static constexpr double kMaxSampleRate = 1e6;        // Hz
+  static constexpr double kMaxLogRate = 1e6;           // Hz
+  static constexpr double kMaxSamples = 1e9;           // duration x sample_rate
+  static constexpr long kMaxStepsPerInterval = 100000000;  // tolerances.max_steps
+  static constexpr double kMinRtol = 1e-15, kMaxRtol = 0.1;
+  static constexpr double kMinAtol = 1e-20, kMaxAtol = 1.0;
+  static constexpr double kMaxAngle = 1e3;             // rad: amplitudes, offsets, initial q, noise std
+  static constexpr double kMaxInitialState = 1e6;      // any initial_state entry
+  static constexpr double kMaxFrequency = 1e5;         // rad/s: omega, omega_f
+  static constexpr double kMaxStartRate = 1e6;         // 1/s^4: c
+  static constexpr std::size_t kMaxHarmonics = 1000;   // fourier a, b
+  static constexpr double kMaxPlantValue = 1e12;       // plant.theta, J, B, K_m
+  static constexpr double kMaxTorque = 1e9;            // N m: torque_limit
+  static constexpr double kMaxCountsPerRev = 1e12;     // encoder counts
+  static constexpr double kDefaultLogBytesCap = 1e9;   // outputs.max_log_bytes
+  static constexpr double kMinLogBytesCap = 1e3, kMaxLogBytesCap = 1e13;
+  static constexpr double kLogBytesPerField = 25;      // "%.17g" and a comma, the widest a field gets
+};
+
 struct Scenario {
   std::string file;         // as given, for messages
   std::string source_text;  // the YAML, echoed into meta.json
@@ -64,10 +93,14 @@ struct Scenario {
   SimulationOptions options;
   double steady_state_window = 10;  // s, for the Table I "maximum steady-state" figures
   bool plots = true;
+  double max_log_bytes = ScenarioLimits::kDefaultLogBytesCap;  // the estimated log.csv may not exceed it
 };
 
 // Reads and checks a scenario. Throws InputError naming the file, the line
-// and the key for malformed YAML, unknown keys, missing keys, bad values,
+// and the key for malformed YAML (strict: core/yaml_load.h), unknown keys,
+// missing keys, bad or out-of-bounds values (ScenarioLimits), a run that
+// would simulate nothing or log more than max_log_bytes, a desired motion
+// or controller output that is not finite at t0,
 // unknown robots/controllers/trajectory types, sampled-only keys in
 // continuous mode, and sizes that do not match the robot.
 Scenario LoadScenario(const std::string& path);

@@ -50,3 +50,9 @@ rlfj_add_test(adaptive_estimates_test SOURCES adaptive_estimates_test.cc LIBS rl
 rlfj_add_test(reference_values_test SOURCES reference_values_test.cc LIBS rlfj_identify)
 rlfj_add_test(report_test SOURCES report_test.cc LIBS rlfj_identify)
 rlfj_add_test(identify_command_test SOURCES identify_command_test.cc LIBS rlfj_identify)
+
+# Issue 10, inputs: shared input checks, gnuplot quoting, the bad-input corpus
+# through the real binary, and the mutation fuzz of every parser.
+rlfj_add_test(input_hardening_test SOURCES input_hardening_test.cc LIBS rlfj_cli rlfj_sim rlfj_codegen rlfj_core)
+rlfj_add_test(bad_inputs_test SOURCES bad_inputs_test.cc LIBS)
+rlfj_add_test(parser_fuzz_test SOURCES parser_fuzz_test.cc LIBS rlfj_cli rlfj_sim rlfj_identify rlfj_codegen)

@@ -1,0 +1,29 @@
+#ifndef RLFJ_CORE_JSON_SCAN_H_
+#define RLFJ_CORE_JSON_SCAN_H_
+
+#include <map>
+#include <string>
+
+namespace rlfj {
+
+// The line (1-based) where each value of a JSON document starts, by key path
+// in the style of YamlField ("gains.K_p", "qd_jet[2]"); the root is "".
+using JsonLines = std::map<std::string, int>;
+
+inline constexpr int kMaxJsonDepth = 64;
+
+// Checks a user's JSON text before nlohmann's parser sees it, and maps key
+// paths to lines so that later errors can name a line. Throws InputError
+// (file, line >= 1, key path) for invalid UTF-8, nesting deeper than
+// kMaxJsonDepth, a duplicate key in an object (nlohmann would keep the last
+// silently) and a number that is not a finite double (1e999 overflows) or is
+// above `max_magnitude`. Syntax errors are left to the parser (its byte
+// offset gives their line, see LineOfOffset).
+JsonLines ScanJson(const std::string& text, const std::string& file, double max_magnitude);
+
+// The line of byte `offset` of `text` (1-based).
+int LineOfOffset(const std::string& text, std::size_t offset);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_CORE_JSON_SCAN_H_

@@ -1,0 +1,2 @@
+robot: imi2
+controller: {name: psfb}
