@@ -6,14 +6,16 @@
 
 namespace rlfj {
 
-// An error in a user-supplied file: names the file, the line (1-based, 0 when
-// unknown) and the key path (e.g. "links[2].dh.alpha") and says what is wrong.
+// An error in a user-supplied file: names the file, the line (1-based; an
+// error about the whole file, or one whose line is not known, names line 1,
+// so that every message reads FILE:LINE:) and the key path (e.g.
+// "links[2].dh.alpha") and says what is wrong.
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, int line, std::string key, const std::string& message)
-      : std::runtime_error(Format(file, line, key, message)),
+      : std::runtime_error(Format(file, line > 0 ? line : 1, key, message)),
         file_(std::move(file)),
-        line_(line),
+        line_(line > 0 ? line : 1),
         key_(std::move(key)) {}
 
   const std::string& file() const { return file_; }

@@ -1,6 +1,7 @@
 #include "core/yaml_load.h"
 
 #include <fstream>
+#include <string_view>
 #include <set>
 #include <sstream>
 
@@ -50,6 +51,36 @@ class StrictWalk {
   long visited_ = 0;
 };
 
+// The line of a second document's start ('---' after content, or content
+// after '...'), or 0. Document markers are only markers at column 0, so a
+// line scan finds them exactly.
+int SecondDocumentLine(const std::string& text) {
+  bool content = false, ended = false;
+  int line = 0;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view l(text.data() + begin, end - begin);
+    ++line;
+    auto marker = [&](std::string_view m) {
+      return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    };
+    const std::size_t first = l.find_first_not_of(" \t\r");
+    const bool blank = first == std::string_view::npos || l[first] == '#';
+    if (marker("---")) {
+      if (content || ended) return line;
+    } else if (marker("...")) {
+      ended = true;
+    } else if (!blank && l[0] != '%') {
+      if (ended) return line;
+      content = true;
+    }
+    begin = end + 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 YAML::Node LoadYamlStrict(const std::string& text, const std::string& file, bool require_mapping) {
@@ -64,17 +95,18 @@ YAML::Node LoadYamlStrict(const std::string& text, const std::string& file, bool
     const TextPosition p = PositionOf(text, text.find('\0'));
     throw InputError(file, p.line, "", "NUL byte at column " + std::to_string(p.column));
   }
-  std::vector<YAML::Node> docs;
+  if (const int second = SecondDocumentLine(text); second > 0)
+    throw InputError(file, second, "", "more than one YAML document (a second '---' or content after '...')");
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    // YAML::Load, not LoadAll: yaml-cpp 0.7's LoadAll loops forever on a
+    // document that starts with ','. One document is checked for above.
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 1, "", "malformed YAML: " + e.msg);
   } catch (const std::exception& e) {  // yaml-cpp's own recursion guard and allocation failures
     throw InputError(file, 1, "", std::string("malformed YAML: ") + e.what());
   }
-  if (docs.size() > 1)
-    throw InputError(file, LineOf(docs[1], 1), "", "more than one YAML document (a second '---')");
-  YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
   if (require_mapping) {
     if (!root.IsDefined() || root.IsNull())
       throw InputError(file, 1, "", "empty file: expected a mapping of keys at the top level");

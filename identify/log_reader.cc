@@ -210,7 +210,7 @@ ExperimentLog ReadExperimentLog(const std::string& path, int dof, const LogColum
   }
   if (N < kMinLogSamples)
     throw InputError(
-        path, 0, "",
+        path, row_line.empty() ? 1 : row_line.back(), "",
         "too few samples: " + std::to_string(N) + " rows, at least " + std::to_string(kMinLogSamples) + " are needed");
 
   log.t = std::move(t);

@@ -52,7 +52,7 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
 }
 
 // Runs rlfj with `args` (no shell), stderr into `err`; returns the exit code.
-int Run(const std::vector<std::string>& args, const fs::path& err) {
+int RunRlfj(const std::vector<std::string>& args, const fs::path& err) {
   std::vector<std::string> a = {RLFJ_EXE};
   a.insert(a.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -87,7 +87,7 @@ TEST(BadInputs, EveryFileIsRefusedWithFileLineAndKey) {
     std::vector<std::string> args;
     std::stringstream ss(Replace(Replace(c.command, "{file}", file), "{out}", (tmp / "out").string()));
     for (std::string w; ss >> w;) args.push_back(w);
-    const int code = Run(args, tmp / "stderr.txt");
+    const int code = RunRlfj(args, tmp / "stderr.txt");
     std::ifstream in(tmp / "stderr.txt");
     std::stringstream err;
     err << in.rdbuf();
@@ -97,7 +97,9 @@ TEST(BadInputs, EveryFileIsRefusedWithFileLineAndKey) {
     std::smatch m;
     const bool located = std::regex_search(message, m, std::regex(where));
     EXPECT_TRUE(located) << "no " << file << ":LINE in: " << message;
-    if (located) EXPECT_GE(std::stoi(m[1].str()), 1) << message;
+    if (located) {
+      EXPECT_GE(std::stoi(m[1].str()), 1) << message;
+    }
     bool keyed = true;
     if (c.key != "-") {
       keyed = std::regex_search(message, std::regex(where + "'" + RegexEscape(c.key) + R"(([.\[][^']*)?':)"));

@@ -96,7 +96,12 @@ TEST(StrictYaml, RejectsWithLineAndKey) {
   e = err("a: 1\nb: [1, 2\n");
   EXPECT_GE(e.line(), 2);
   e = err("a: 1\n---\nb: 2\n");
+  EXPECT_EQ(e.line(), 2);
+  e = err("a: 1\n...\nb: 2\n");
   EXPECT_EQ(e.line(), 3);
+  EXPECT_NO_THROW(LoadYamlStrict("%YAML 1.2\n---\na: 1\n...\n", "ok.yaml"));
+  // yaml-cpp's LoadAll never returns on this one.
+  EXPECT_EQ(err(",\n").line(), 1);
   // Deep nesting and alias bombs stop early, with a line.
   e = err("a: " + std::string(200, '[') + std::string(200, ']') + "\n");
   EXPECT_GE(e.line(), 1);

@@ -141,6 +141,9 @@ Tally Fuzz(const std::string& what, const std::vector<std::string>& seeds, int c
   std::mt19937 pick(seed + 1);
   for (int i = 0; i < count; ++i) {
     const std::string input = mutate(seeds[pick() % seeds.size()]);
+    if (const char* trace = std::getenv("RLFJ_FUZZ_TRACE")) {  // the input under test, for a crash or a hang
+      std::ofstream(trace, std::ios::binary) << input;
+    }
     try {
       parse(input);
       ++t.accepted;
