@@ -57,3 +57,9 @@ rlfj_add_test(identify_command_test SOURCES identify_command_test.cc LIBS rlfj_i
 rlfj_add_test(output_folder_test SOURCES output_folder_test.cc LIBS rlfj_core)
 rlfj_add_test(stop_when_test SOURCES stop_when_test.cc LIBS rlfj_sim)
 rlfj_add_test(output_faults_test SOURCES output_faults_test.cc LIBS rlfj_sim rlfj_codegen nlohmann_json::nlohmann_json)
+
+# Issue 10, inputs: shared input checks, gnuplot quoting, the bad-input corpus
+# through the real binary, and the mutation fuzz of every parser.
+rlfj_add_test(input_hardening_test SOURCES input_hardening_test.cc LIBS rlfj_cli rlfj_sim rlfj_codegen rlfj_core)
+rlfj_add_test(bad_inputs_test SOURCES bad_inputs_test.cc LIBS)
+rlfj_add_test(parser_fuzz_test SOURCES parser_fuzz_test.cc LIBS rlfj_cli rlfj_sim rlfj_identify rlfj_codegen)
