@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -47,9 +48,34 @@ class Progress {
   int last_ = -1;
 };
 
-int Simulate(const std::string& scenario_path, const std::string& run_dir, bool force, bool plots) {
+// The accuracy check's figures next to the run's (runtime/accuracy.h).
+void PrintAccuracy(const AccuracyReport& a) {
+  fmt::print("  accuracy: against a run at rtol {:.3g} ({:g}x tighter) over {:.4g} to {:.4g} s ({}, {:.3g} s wall):\n",
+             a.reference_rtol, a.tighten, a.t0, a.t1, a.reference_ok ? "ok" : "reference FAILED", a.reference.wall_seconds);
+  auto metric = [&](const char* name) -> const MetricAccuracy* {
+    for (const MetricAccuracy& m : a.metrics)
+      if (m.name == name) return &m;
+    return nullptr;
+  };
+  const MetricAccuracy *e = metric("max_abs_error_ss_deg"), *u = metric("max_abs_u");
+  if (e && u)
+    for (size_t i = 0; i < u->value.size(); ++i)
+      fmt::print("    link {}: max steady-state |e| {:.4g} +- {:.2g} deg, max |u| {:.4g} +- {:.2g} N m{}\n", i + 1,
+                 e->value[i], e->bound(i), u->value[i], u->bound(i), a.whole_run ? "" : " (window)");
+  const QuantityAccuracy* worst = nullptr;
+  for (const QuantityAccuracy& q : a.quantities)
+    if (!worst || q.max_abs_difference / std::max(q.max_abs_value, 1e-300) >
+                      worst->max_abs_difference / std::max(worst->max_abs_value, 1e-300))
+      worst = &q;
+  if (worst)
+    fmt::print("    largest relative difference of a logged quantity: {} ({:.2g} of max {:.4g}, at t = {:.4g} s)\n",
+               worst->name, worst->max_abs_difference, worst->max_abs_value, worst->t_max);
+}
+
+int Simulate(const std::string& scenario_path, const std::string& run_dir, bool force, bool plots, bool accuracy) {
   Scenario s = LoadScenario(scenario_path);
   s.plots = s.plots && plots;
+  if (accuracy) s.accuracy.check = AccuracyOptions::Check::kOn;
   RunOptions o;
   o.force = force;
   auto progress = std::make_shared<Progress>();
@@ -70,6 +96,7 @@ int Simulate(const std::string& scenario_path, const std::string& run_dir, bool 
                  "exact feedforward max |u_ff| {:.4g} N m\n",
                  i + 1, out.summary.joints[i].max_abs_error_ss_deg, out.summary.joints[i].max_abs_u,
                  out.feedforward.max_abs_u_ff[i]);
+  if (out.accuracy) PrintAccuracy(*out.accuracy);
   if (!out.plot_warning.empty()) fmt::print(stderr, "rlfj simulate: warning: {}\n", out.plot_warning);
   if (!r.ok) {
     fmt::print(stderr, "rlfj: error: simulation failed: {}\n", r.message);
@@ -126,7 +153,7 @@ std::function<int()> AddSimulateCommand(CLI::App& app) {
   struct Options {
     std::string scenario, run_dir;
     std::vector<std::string> run_dirs;
-    bool force = false, no_plots = false;
+    bool force = false, no_plots = false, accuracy = false;
     std::string compare;
   };
   auto o = std::make_shared<Options>();
@@ -135,6 +162,9 @@ std::function<int()> AddSimulateCommand(CLI::App& app) {
   sim->add_option("-o,--output", o->run_dir, "run folder (log.csv, meta.json, summary.md, plots/)")->required();
   sim->add_flag("--force", o->force, "replace the results in a non-empty run folder");
   sim->add_flag("--no-plots", o->no_plots, "do not run gnuplot");
+  sim->add_flag("--accuracy", o->accuracy,
+                "rerun at 100x tighter tolerances (or the scenario's accuracy: settings) and report each logged "
+                "quantity's and Table I figure's difference (on by default for runs of at most 2 s)");
 
   auto* report = app.add_subcommand("report", "rebuild summary.md and plots of existing run folders from log.csv");
   report->add_option("run_dirs", o->run_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
@@ -142,7 +172,7 @@ std::function<int()> AddSimulateCommand(CLI::App& app) {
   report->add_option("--compare", o->compare, "also write a comparison of the runs next to Table I (markdown) here");
 
   return [o, sim, report]() -> int {
-    if (*sim) return Simulate(o->scenario, o->run_dir, o->force, !o->no_plots);
+    if (*sim) return Simulate(o->scenario, o->run_dir, o->force, !o->no_plots, o->accuracy);
     if (!*report) return -1;
     for (const std::string& dir : o->run_dirs) {
       const std::string warning = RebuildReport(dir, !o->no_plots);

@@ -88,11 +88,12 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
         "#   at rest, neutral adaptation modes excluded (verify/gain_tuning.h).\n"
         "# Constraints: each tuned gain within [g0/{}, g0*{}] of {}; adaptation gains untouched.\n"
         "# Method: deterministic compass search on log(g/g0), steps x2 halved to x1.01; {} evaluations.\n"
-        "# Result: spectral radius {:.9f} -> {:.9f}; continuous rightmost mode {:.4g}{:+.4g}j rad/s,\n"
+        "# Result: spectral radius {:.9f} -> {:.9f} +- {:.2g}{}; continuous rightmost mode {:.4g}{:+.4g}j rad/s,\n"
         "#   fastest |lambda| {:.4g} 1/s. Changes:\n",
         o->scenario, o->out, o->rate, o->scheme, o->max_factor, o->rate, DiscretisationName(opt.scheme),
         o->max_factor, o->max_factor, o->scenario, t.evaluations, t.start_radius, t.radius,
-        t.continuous.rightmost.real(), t.continuous.rightmost.imag(), t.continuous.fastest);
+        t.sampled.spectral_radius_error,
+        t.sampled.verdict_uncertain ? " (UNCERTAIN: 1 is within the bound)" : "", t.continuous.rightmost.real(), t.continuous.rightmost.imag(), t.continuous.fastest);
     for (const auto& c : t.changes) header += "#   " + c + "\n";
     const std::string tmp = o->out + ".tmp-" + std::to_string(::getpid());
     {

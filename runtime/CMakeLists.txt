@@ -74,6 +74,8 @@ target_link_libraries(rlfj_runtime PUBLIC rlfj_robots Eigen3::Eigen)
 # controller registry, scenarios and run folders.
 find_package(SUNDIALS 6 REQUIRED CONFIG)
 add_library(rlfj_sim
+  accuracy.cc
+  accuracy_options.cc
   controller_registry.cc
   csv_log.cc
   feedforward.cc

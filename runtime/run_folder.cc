@@ -215,6 +215,7 @@ std::string SummaryMarkdown(const json& meta, const RunSummary* summary) {
   }
   if (paper)
     md += "\nPaper values: Table I, proposed (adaptive PSFB) controller, on the IMI arm at 2.5 kHz.\n";
+  md += AccuracyMarkdown(meta);
   return md;
 }
 
@@ -309,6 +310,12 @@ RunOutcome RunScenario(const Scenario& s, const std::string& run_dir, const RunO
     out.summary = SummariseLog(log, s.robot->dof, s.steady_state_window);
     out.has_summary = true;
     meta["summary"] = SummaryJson(out.summary);
+    if (s.accuracy.Enabled(o.t_final - o.t0)) {
+      const Plant plant(*s.robot, s.plant);
+      out.accuracy = CheckAccuracy(plant, *s.controller, *s.trajectory, s.initial, o, log, s.accuracy,
+                                   s.steady_state_window);
+      meta["accuracy"] = AccuracyJson(*out.accuracy);
+    }
   }
   WriteFileAtomically(meta_path, meta.dump(2) + "\n");
   WriteFileAtomically((dir / "summary.md").string(), SummaryMarkdown(meta, out.has_summary ? &out.summary : nullptr));

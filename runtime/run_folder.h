@@ -2,7 +2,10 @@
 #define RLFJ_RUNTIME_RUN_FOLDER_H_
 
 #include <functional>
+#include <optional>
 #include <string>
+
+#include "runtime/accuracy.h"
 
 #include "runtime/run_summary.h"
 #include "runtime/scenario.h"
@@ -24,6 +27,7 @@ struct RunOutcome {
   RunSummary summary;
   FeedforwardRequirement feedforward;
   std::string plot_warning;  // non-empty when the plots could not be made
+  std::optional<AccuracyReport> accuracy;  // when scenario.accuracy is enabled (also in meta.json, summary.md)
 };
 
 // Runs `scenario` into `run_dir`:

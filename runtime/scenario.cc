@@ -134,7 +134,7 @@ Scenario Parse(const YamlField& root, const std::string& text) {
   if (!root.node().IsMap()) root.Fail("expected a mapping at the top level");
   root.CheckKeys({"name", "description", "robot", "controller", "trajectory", "duration", "t0", "mode", "sample_rate",
                   "controller_discretisation", "inter_sample_method", "measurement", "torque_limit", "initial_state",
-                  "tolerances", "plant", "outputs"});
+                  "tolerances", "plant", "outputs", "accuracy"});
   Scenario s;
   s.file = root.file();
   s.source_text = text;
@@ -210,6 +210,7 @@ Scenario Parse(const YamlField& root, const std::string& text) {
     if (out["steady_state_window"].present()) s.steady_state_window = out["steady_state_window"].AsPositive();
     if (out["plots"].present()) s.plots = out["plots"].AsBool();
   }
+  if (root["accuracy"].present()) s.accuracy = ReadAccuracyOptions(root["accuracy"], o.t0, o.t_final);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/accuracy_options.h"
 #include "runtime/controller.h"
 #include "runtime/plant.h"
 #include "runtime/robot_model.h"
@@ -49,6 +50,7 @@ namespace rlfj {
 //     theta: {t4: 0.8}                # by parameter name
 //     J: [..]                         # B, K_m likewise; one value or one per joint
 //   outputs: {log_rate: 100, steady_state_window: 10, plots: true}
+//   accuracy: {check: auto, window: [t0, t1], tighten: 100}   # runtime/accuracy_options.h
 struct Scenario {
   std::string file;         // as given, for messages
   std::string source_text;  // the YAML, echoed into meta.json
@@ -64,6 +66,7 @@ struct Scenario {
   SimulationOptions options;
   double steady_state_window = 10;  // s, for the Table I "maximum steady-state" figures
   bool plots = true;
+  AccuracyOptions accuracy;  // the run's own error estimate (runtime/accuracy.h)
 };
 
 // Reads and checks a scenario. Throws InputError naming the file, the line

@@ -472,6 +472,7 @@ SimulationResult RunContinuous(const RunContext& c) {
   bool ok = log(c.o.t0, integ.state());
   for (long k = 1; ok && k <= outputs; ++k) {
     const double tout = k == outputs ? c.o.t_final : c.o.t0 + static_cast<double>(k) * c.o.output_interval;
+    if (c.o.output_at_steps) integ.SetStopTime(tout);
     double t = 0;
     const int flag = integ.Advance(tout, &t, &r.stats);
     if (flag < 0) {

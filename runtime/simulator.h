@@ -85,6 +85,16 @@ struct SimulationOptions {
   // times; sampled: every round(output_interval · f_s)-th sample, at least
   // every sample), and at t_final. The CVODE step is never capped by it.
   double output_interval = 0.01;
+  // Continuous mode: end a CVODE step on every output time (CVodeSetStopTime)
+  // so that each logged row, u and the controller outputs included, is
+  // evaluated at a step's corrected state instead of CVODE's interpolant.
+  // The interpolant is as accurate as the tolerance asks in every state, but
+  // between the steps of a stiff loop it leaves the slow manifold by about
+  // that much, and a torque that amplifies those fast components (the PSFB's
+  // u under high gains) inherits percent-level errors where the states are
+  // fine (docs/accuracy.md). Costs extra steps when CVODE's steps are longer
+  // than the output interval.
+  bool output_at_steps = false;
   double rtol = 1e-10;
   // One value for every state, or one per closed-loop state (plant states
   // first: q, q̇, q_m, q̇_m, then the controller's in its order).

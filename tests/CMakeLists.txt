@@ -25,6 +25,7 @@ rlfj_add_test(psfb_test SOURCES psfb_test.cc LIBS rlfj_codegen rlfj_runtime rlfj
 rlfj_add_test(ofb_test SOURCES ofb_test.cc LIBS rlfj_codegen rlfj_runtime rlfj_sim rlfj_verify)
 rlfj_add_test(eval_command_test SOURCES eval_command_test.cc LIBS rlfj_cli)
 rlfj_add_test(gain_analysis_test SOURCES gain_analysis_test.cc LIBS rlfj_cli rlfj_verify rlfj_runtime)
+rlfj_add_test(eigenvalues_test SOURCES eigenvalues_test.cc LIBS rlfj_verify)
 
 # Reference dynamics from orocos-kdl (the config defines orocos_kdl_LIBRARIES
 # but no imported target).
@@ -39,6 +40,7 @@ rlfj_add_test(plant_test SOURCES plant_test.cc LIBS rlfj_sim)
 rlfj_add_test(simulator_test SOURCES simulator_test.cc LIBS rlfj_sim)
 rlfj_add_test(scenario_test SOURCES scenario_test.cc LIBS rlfj_sim)
 rlfj_add_test(run_folder_test SOURCES run_folder_test.cc LIBS rlfj_sim nlohmann_json::nlohmann_json)
+rlfj_add_test(accuracy_test SOURCES accuracy_test.cc LIBS rlfj_sim nlohmann_json::nlohmann_json)
 
 # Identification (issue 5).
 rlfj_add_test(log_reader_test SOURCES log_reader_test.cc LIBS rlfj_identify)

@@ -139,5 +139,31 @@ TEST(PsfbImi2LinkGains, StableFrom5kHzAndTracksTheChirp) {
   }
 }
 
+// Issue 16: the stiff, high-gain variant of Table II
+// (scenarios/paper_imi2_stiff.yaml; Jacobian entries up to ~6e12). The rest
+// mode's exact value, −0.714358568 ± 18.1786944j, is the eigenvalue of rlfj's
+// complex-step Jacobian computed in 50-digit arithmetic (and the independent
+// linearisation's): the balanced solver must give it to 7 digits and its
+// error bound must cover the remaining difference.
+TEST(Linearisation, StiffVariantRestModeToSevenDigitsWithItsCondition) {
+  const cli::ScenarioGains sg = cli::ReadScenarioGains("scenarios/paper_imi2_stiff.yaml");
+  const Linearisation lin = LineariseClosedLoop(*sg.robot, RestPoint(*sg.robot, sg.packed, {0.0, 0.0}));
+  ASSERT_EQ(lin.condition.size(), lin.eigenvalues.size());
+  const std::complex<double> exact(-0.714358568, 18.1786944);  // 9 digits as given
+  size_t best = 0;
+  for (size_t i = 0; i < lin.eigenvalues.size(); ++i)
+    if (std::abs(lin.eigenvalues[i] - exact) < std::abs(lin.eigenvalues[best] - exact)) best = i;
+  const std::complex<double> l = lin.eigenvalues[best];
+  RecordProperty("rest_mode", ::testing::PrintToString(l));
+  RecordProperty("rest_mode_condition", ::testing::PrintToString(lin.condition[best]));
+  RecordProperty("rest_mode_error_bound", ::testing::PrintToString(lin.error_bound[best]));
+  // 7 significant digits of each part; the reference itself is given to 9.
+  EXPECT_NEAR(l.real(), exact.real(), 5e-8);
+  EXPECT_NEAR(l.imag(), exact.imag(), 1e-6);
+  EXPECT_NEAR(std::abs(l - exact), 0, lin.error_bound[best] + 1e-9);  // + the reference's own rounding
+  EXPECT_GT(lin.condition[best], 1.0);
+  EXPECT_GT(lin.fastest, 1e6);  // it is stiff
+}
+
 }  // namespace
 }  // namespace rlfj

@@ -9,6 +9,7 @@
 
 #include "runtime/plant.h"
 #include "verify/closed_loop.h"
+#include "verify/eigenvalues.h"
 
 namespace rlfj {
 namespace {
@@ -41,6 +42,15 @@ std::vector<S> Flow(const RobotModel& r, const std::string& kind, const std::vec
   Xdot.insert(Xdot.end(), ev.q_m_ddot.begin(), ev.q_m_ddot.end());
   Xdot.insert(Xdot.end(), ev.x_dot.begin(), ev.x_dot.end());
   return Xdot;
+}
+
+void Split(const std::vector<Eigenvalue>& ev, std::vector<Cplx>* values, std::vector<double>* condition,
+           std::vector<double>* error_bound) {
+  for (const Eigenvalue& e : ev) {
+    values->push_back(e.value);
+    condition->push_back(e.condition);
+    error_bound->push_back(e.error_bound);
+  }
 }
 
 }  // namespace
@@ -130,19 +140,24 @@ Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at
     const std::vector<Cplx> f = Flow<Cplx>(r, at.kind, Xc, cjet, cg, &status);
     for (int i = 0; i < N; ++i) A(i, j) = f[i].imag() / h;
   }
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
-  lin.eigenvalues.assign(ev.data(), ev.data() + N);
-  std::sort(lin.eigenvalues.begin(), lin.eigenvalues.end(), [](const Cplx& a, const Cplx& b) {
-    return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
+  std::vector<Eigenvalue> ev = BalancedEigenvalues(A);
+  std::sort(ev.begin(), ev.end(), [](const Eigenvalue& a, const Eigenvalue& b) {
+    return a.value.real() != b.value.real() ? a.value.real() > b.value.real() : a.value.imag() > b.value.imag();
   });
+  Split(ev, &lin.eigenvalues, &lin.condition, &lin.error_bound);
   lin.rightmost = Cplx(-INFINITY, 0);
-  for (const Cplx& l : lin.eigenvalues) {
+  for (const Eigenvalue& e : ev) {
+    const Cplx l = e.value;
     lin.fastest = std::max(lin.fastest, std::abs(l));
     if (std::abs(l) < 1e-9) {
       ++lin.neutral;
-    } else if (l.real() > lin.rightmost.real()) {
-      lin.rightmost = l;
+      continue;
     }
+    if (l.real() > lin.rightmost.real()) {
+      lin.rightmost = l;
+      lin.rightmost_error = e.error_bound;
+    }
+    if (std::abs(l.real()) <= e.error_bound) lin.verdict_uncertain = true;
   }
   return lin;
 }
@@ -245,17 +260,24 @@ SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopP
   SampledLinearisation s;
   s.sample_rate = sample_rate;
   s.scheme = scheme;
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
-  s.eigenvalues.assign(ev.data(), ev.data() + ev.size());
-  std::sort(s.eigenvalues.begin(), s.eigenvalues.end(), [](const Cplx& a, const Cplx& b) {
-    return std::abs(a) != std::abs(b) ? std::abs(a) > std::abs(b) : a.imag() > b.imag();
+  std::vector<Eigenvalue> ev = BalancedEigenvalues(A);
+  std::sort(ev.begin(), ev.end(), [](const Eigenvalue& a, const Eigenvalue& b) {
+    const double ma = std::abs(a.value), mb = std::abs(b.value);
+    return ma != mb ? ma > mb : a.value.imag() > b.value.imag();
   });
-  for (const Cplx& l : s.eigenvalues) {
-    if (std::abs(l - 1.0) < 1e-8)
+  Split(ev, &s.eigenvalues, &s.condition, &s.error_bound);
+  double lo = 0, hi = 0;
+  for (const Eigenvalue& e : ev) {
+    if (std::abs(e.value - 1.0) < 1e-8) {
       ++s.neutral;
-    else
-      s.spectral_radius = std::max(s.spectral_radius, std::abs(l));
+      continue;
+    }
+    s.spectral_radius = std::max(s.spectral_radius, std::abs(e.value));
+    lo = std::max(lo, std::abs(e.value) - e.error_bound);
+    hi = std::max(hi, std::abs(e.value) + e.error_bound);
   }
+  s.spectral_radius_error = std::max(hi - s.spectral_radius, s.spectral_radius - lo);
+  s.verdict_uncertain = lo < 1 && hi >= 1;
   return s;
 }
 
@@ -299,15 +321,23 @@ std::string FormatGainReport(const RobotModel& r, const GainCondition* condition
                    "at rest); rightmost {:.4g}{:+.4g}j; fastest |lambda| = {:.4g} 1/s\n",
                    unstable, poorly, damping_threshold, lin.eigenvalues.size(), lin.neutral, lin.rightmost.real(),
                    lin.rightmost.imag(), lin.fastest);
-  s += "  rightmost non-neutral eigenvalues:";
+  if (lin.verdict_uncertain)
+    s += "  UNCERTAIN: a mode's real part is within its error bound of 0; the stability verdict is not "
+         "decided by this computation.\n";
+  s += "  rightmost non-neutral eigenvalues (LAPACK dgeevx, balanced; condition number, error bound):\n";
   int shown = 0;
-  for (const auto& l : lin.eigenvalues)
-    if (std::abs(l) >= 1e-9 && shown++ < 6) s += fmt::format(" {:.4g}{:+.4g}j", l.real(), l.imag());
-  s += "\n";
+  for (size_t i = 0; i < lin.eigenvalues.size(); ++i) {
+    const Cplx l = lin.eigenvalues[i];
+    if (std::abs(l) < 1e-9 || l.imag() < 0 || shown++ >= 6) continue;  // a conjugate pair is printed once
+    s += fmt::format("    {:+.10g} {} {:.10g}j   cond {:.3g}   +- {:.2g}\n", l.real(), l.imag() > 0 ? "+-" : "  ",
+                     std::abs(l.imag()), lin.condition[i], lin.error_bound[i]);
+  }
   if (!sampled.empty()) s += "\nSampled-data loop linearised at the same point (plant over one period with u held):\n";
   for (const auto& sd : sampled) {
-    s += fmt::format("  {:>8.0f} Hz, {:<15} spectral radius {:.9f}  {}  ({} neutral)\n", sd.sample_rate,
-                     DiscretisationName(sd.scheme), sd.spectral_radius, sd.stable() ? "stable" : "UNSTABLE", sd.neutral);
+    s += fmt::format("  {:>8.0f} Hz, {:<15} spectral radius {:.9f} +- {:.2g}  {}  ({} neutral)\n", sd.sample_rate,
+                     DiscretisationName(sd.scheme), sd.spectral_radius, sd.spectral_radius_error,
+                     sd.verdict_uncertain ? "UNCERTAIN (1 is within the bound)" : sd.stable() ? "stable" : "UNSTABLE",
+                     sd.neutral);
   }
   return s;
 }

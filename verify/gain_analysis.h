@@ -40,12 +40,22 @@ ClosedLoopPoint RestPoint(const RobotModel& robot, const std::vector<double>& ga
 // nothing depends on them while the errors vanish, so their columns of the
 // Jacobian are zero and they contribute exact zero eigenvalues (exact ones of
 // the sampled map). Stability is decided on the other modes.
+//
+// Eigenvalues come from LAPACK's balancing dgeevx (verify/eigenvalues.h): the
+// Jacobians of high-gain loops have entries over 12+ orders of magnitude, and
+// an unbalanced solver loses digits of the slow modes that decide stability.
+// Each eigenvalue carries its condition number and an error bound; a verdict
+// is uncertain when a non-neutral eigenvalue lies within its bound of the
+// stability margin (Re λ = 0 here, |λ| = 1 for the sampled map).
 struct Linearisation {
   std::vector<std::complex<double>> eigenvalues;
+  std::vector<double> condition, error_bound;  // per eigenvalue, same order (Eigenvalue)
   double equilibrium_residual = 0;  // ‖Ẋ‖∞ at the point (0 at an equilibrium)
   int size = 0;
   int neutral = 0;                  // eigenvalues with |λ| < 1e-9
   std::complex<double> rightmost;   // the non-neutral eigenvalue with the largest real part
+  double rightmost_error = 0;       // its error bound
+  bool verdict_uncertain = false;   // a non-neutral eigenvalue with |Re λ| <= its error bound
   double fastest = 0;               // max |λ| (the stiffness a simulation or a sampler faces)
   bool stable() const { return rightmost.real() < 0; }
 };
@@ -68,6 +78,11 @@ struct SampledLinearisation {
   double spectral_radius = 0;  // over the non-neutral eigenvalues
   int neutral = 0;             // eigenvalues with |λ − 1| < 1e-8 (the adaptation states)
   std::vector<std::complex<double>> eigenvalues;  // of the one-period map, by decreasing modulus
+  std::vector<double> condition, error_bound;     // per eigenvalue, same order (Eigenvalue)
+  // The radius is known to ± this: max over the non-neutral eigenvalues of
+  // |λ| ± their error bounds.
+  double spectral_radius_error = 0;
+  bool verdict_uncertain = false;  // 1 lies within spectral_radius ± spectral_radius_error
   bool stable() const { return spectral_radius < 1; }
 };
 SampledLinearisation LineariseSampledData(const RobotModel& robot, const ClosedLoopPoint& at, double sample_rate,

@@ -1,0 +1,38 @@
+#ifndef RLFJ_RUNTIME_ACCURACY_OPTIONS_H_
+#define RLFJ_RUNTIME_ACCURACY_OPTIONS_H_
+
+#include "core/yaml_field.h"
+
+namespace rlfj {
+
+// Whether and how a run checks its own accuracy (runtime/accuracy.h): the
+// scenario key
+//   accuracy: {check: auto, window: [t0, t1], tighten: 100}
+// check: true | false | auto (the default: checked when the run is at most
+// kAutoCheckMaxDuration long, so short runs carry their error estimate
+// without being asked); window: absolute times within the run (default: the
+// whole run); tighten: the factor by which the reference run's rtol and atol
+// are smaller.
+struct AccuracyOptions {
+  enum class Check { kAuto, kOn, kOff };
+  Check check = Check::kAuto;
+  bool has_window = false;
+  double window_t0 = 0, window_t1 = 0;
+  double tighten = 100;
+
+  bool Enabled(double duration) const;
+};
+
+// Runs at most this long (simulated seconds) are checked under check: auto.
+// The check costs a second run at tighter tolerances over [t0, window end]
+// (docs/accuracy.md gives measured ratios).
+inline constexpr double kAutoCheckMaxDuration = 2.0;
+
+// Reads the `accuracy` block of a scenario whose run spans [t0, t_final];
+// errors (unknown keys, a window outside the run or empty, tighten <= 1)
+// name file, line and key.
+AccuracyOptions ReadAccuracyOptions(const YamlField& f, double t0, double t_final);
+
+}  // namespace rlfj
+
+#endif  // RLFJ_RUNTIME_ACCURACY_OPTIONS_H_
