@@ -64,8 +64,8 @@ void PrintAccuracy(const AccuracyReport& a) {
                  e->value[i], e->bound(i), u->value[i], u->bound(i), a.whole_run ? "" : " (window)");
   const QuantityAccuracy* worst = nullptr;
   for (const QuantityAccuracy& q : a.quantities)
-    if (!worst || q.max_abs_difference / std::max(q.max_abs_value, 1e-300) >
-                      worst->max_abs_difference / std::max(worst->max_abs_value, 1e-300))
+    if (!worst || q.max_abs_difference / std::max(q.max_abs_value, kRelativeFloor) >
+                      worst->max_abs_difference / std::max(worst->max_abs_value, kRelativeFloor))
       worst = &q;
   if (worst)
     fmt::print("    largest relative difference of a logged quantity: {} ({:.2g} of max {:.4g}, at t = {:.4g} s)\n",

@@ -206,7 +206,7 @@ std::string AccuracyMarkdown(const json& meta) {
     const double d = q["max_abs_difference"].is_number() ? q["max_abs_difference"].get<double>() : NAN;
     const double v = q["max_abs_value"].get<double>();
     if (controller_columns.count(name)) {
-      const double rel = d / std::max(v, 1e-300);
+      const double rel = d / std::max(v, kRelativeFloor);
       if (rel > worst_rel || std::isnan(rel)) worst_rel = rel, worst_name = name, worst_abs = d;
       continue;
     }

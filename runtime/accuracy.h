@@ -33,6 +33,11 @@ namespace rlfj {
 // (tests/accuracy_test).
 inline constexpr double kBoundFactor = 2;
 
+// Relative differences (for ranking quantities) are taken against
+// max(|value|, this): quantities that stay at rounding level, such as
+// adaptation states that never move, are not "the least accurate".
+inline constexpr double kRelativeFloor = 1e-9;
+
 struct QuantityAccuracy {
   std::string name;               // log column
   double max_abs_difference = 0;  // max over the window's rows of |run − reference|

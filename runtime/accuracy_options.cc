@@ -17,7 +17,7 @@ bool AccuracyOptions::Enabled(double duration) const {
 }
 
 AccuracyOptions ReadAccuracyOptions(const YamlField& f, double t0, double t_final) {
-  f.CheckKeys({"check", "window", "tighten"});
+  f.CheckKeys({"check", "window", "tighten", "output_at_steps"});
   AccuracyOptions o;
   if (const YamlField c = f["check"]; c.present()) {
     const std::string v = c.AsChoice({"true", "false", "auto"});
@@ -39,6 +39,7 @@ AccuracyOptions ReadAccuracyOptions(const YamlField& f, double t0, double t_fina
     o.tighten = t.AsDouble();
     if (!(o.tighten > 1)) t.Fail("must be greater than 1 (the reference run's tolerances are divided by it)");
   }
+  if (f["output_at_steps"].present()) o.output_at_steps = f["output_at_steps"].AsBool();
   return o;
 }
 

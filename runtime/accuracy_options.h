@@ -7,18 +7,20 @@ namespace rlfj {
 
 // Whether and how a run checks its own accuracy (runtime/accuracy.h): the
 // scenario key
-//   accuracy: {check: auto, window: [t0, t1], tighten: 100}
+//   accuracy: {check: auto, window: [t0, t1], tighten: 100, output_at_steps: false}
 // check: true | false | auto (the default: checked when the run is at most
 // kAutoCheckMaxDuration long, so short runs carry their error estimate
 // without being asked); window: absolute times within the run (default: the
 // whole run); tighten: the factor by which the reference run's rtol and atol
-// are smaller.
+// are smaller; output_at_steps: SimulationOptions::output_at_steps (logged rows
+// at CVODE step points in continuous mode).
 struct AccuracyOptions {
   enum class Check { kAuto, kOn, kOff };
   Check check = Check::kAuto;
   bool has_window = false;
   double window_t0 = 0, window_t1 = 0;
   double tighten = 100;
+  bool output_at_steps = false;
 
   bool Enabled(double duration) const;
 };

@@ -58,6 +58,7 @@ json OptionsJson(const SimulationOptions& o) {
             {"rtol", o.rtol},
             {"atol", o.atol},
             {"max_steps", o.max_steps},
+            {"output_at_steps", o.output_at_steps},
             {"integrator", "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian"}};
   if (o.mode == SimulationMode::kSampledData) {
     if (o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint)

@@ -210,7 +210,10 @@ Scenario Parse(const YamlField& root, const std::string& text) {
     if (out["steady_state_window"].present()) s.steady_state_window = out["steady_state_window"].AsPositive();
     if (out["plots"].present()) s.plots = out["plots"].AsBool();
   }
-  if (root["accuracy"].present()) s.accuracy = ReadAccuracyOptions(root["accuracy"], o.t0, o.t_final);
+  if (root["accuracy"].present()) {
+    s.accuracy = ReadAccuracyOptions(root["accuracy"], o.t0, o.t_final);
+    o.output_at_steps = s.accuracy.output_at_steps;
+  }
   return s;
 }
 

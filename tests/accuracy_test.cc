@@ -132,7 +132,8 @@ TEST(AccuracyCheck, AWindowComparesTheSameRowsAsTheWholeRun) {
 // check's own reference) confirms it, while the states stay accurate.
 TEST(AccuracyCheck, StiffVariantReportsItsLargeTorqueError) {
   Scenario s = LoadScenario("scenarios/paper_imi2_stiff.yaml");
-  s.options.t_final = 0.6;
+  s.options.t_final = 0.1;  // the first 0.1 s: u2 is already off by several times its size
+  s.options.output_at_steps = false;
   const Plant plant(*s.robot, s.plant);
   MemoryLog run, truth;
   ASSERT_TRUE(Simulate(plant, *s.controller, *s.trajectory, s.initial, s.options, &run).ok);
@@ -163,6 +164,35 @@ TEST(AccuracyCheck, StiffVariantReportsItsLargeTorqueError) {
   EXPECT_LT(Quantity(rep, "q2").max_abs_difference, 1e-6);      // while the states are fine
 }
 
+// Logged rows at CVODE's step points instead of its interpolant: on the
+// stiff variant the logged u is much closer to a 1000x tighter run.
+TEST(OutputAtSteps, StiffTorqueIsFarMoreAccurateAtStepPoints) {
+  Scenario s = LoadScenario("scenarios/paper_imi2_stiff.yaml");
+  s.options.t_final = 0.1;
+  const Plant plant(*s.robot, s.plant);
+  auto run = [&](bool at_steps, double tighten) {
+    SimulationOptions o = s.options;
+    o.output_at_steps = at_steps;
+    o.rtol /= tighten;
+    for (double& x : o.atol) x /= tighten;
+    MemoryLog log;
+    EXPECT_TRUE(Simulate(plant, *s.controller, *s.trajectory, s.initial, o, &log).ok);
+    return log.log;
+  };
+  const LogTable truth = run(true, 1000), interpolated = run(false, 1), stepped = run(true, 1);
+  auto worst = [&](const LogTable& l) {
+    const int c = l.Find("u2");
+    double w = 0;
+    for (size_t r = 0; r < l.rows.size(); ++r) w = std::max(w, std::abs(l.rows[r][c] - truth.rows[r][c]));
+    return w;
+  };
+  ASSERT_EQ(interpolated.rows.size(), truth.rows.size());
+  ASSERT_EQ(stepped.rows.size(), truth.rows.size());
+  const double wi = worst(interpolated), ws = worst(stepped);
+  RecordProperty("u2_error_interpolated_vs_steps", ::testing::PrintToString(wi) + " " + ::testing::PrintToString(ws));
+  EXPECT_LT(ws, 0.5 * wi);
+}
+
 TEST(AccuracyScenarioKey, ReadsAndRejects) {
   const std::string base = R"(robot: imi2
 controller:
@@ -171,8 +201,10 @@ controller:
 trajectory: {type: smooth_start_chirp}
 duration: 3
 )";
-  const Scenario s = ParseScenario(base + "accuracy: {check: true, window: [1, 2.5], tighten: 50}\n", "a.yaml");
+  const Scenario s =
+      ParseScenario(base + "accuracy: {check: true, window: [1, 2.5], tighten: 50, output_at_steps: true}\n", "a.yaml");
   EXPECT_EQ(s.accuracy.check, AccuracyOptions::Check::kOn);
+  EXPECT_TRUE(s.options.output_at_steps);
   EXPECT_TRUE(s.accuracy.has_window);
   EXPECT_EQ(s.accuracy.window_t1, 2.5);
   EXPECT_EQ(s.accuracy.tighten, 50);
