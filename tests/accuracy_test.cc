@@ -156,7 +156,7 @@ TEST(AccuracyCheck, StiffVariantReportsItsLargeTorqueError) {
     RecordProperty(std::string(name) + "_true_reported_scale", ::testing::PrintToString(err) + " " +
                                                                    ::testing::PrintToString(q.max_abs_difference) +
                                                                    " " + ::testing::PrintToString(scale));
-    EXPECT_GE(q.max_abs_difference, 0.5 * err) << name;
+    EXPECT_GE(q.bound(), err) << name;  // the reported bound covers the error
     EXPECT_LE(q.max_abs_difference, 4 * err) << name;
   }
   const QuantityAccuracy& u2 = Quantity(rep, "u2");
