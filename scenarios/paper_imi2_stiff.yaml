@@ -6,8 +6,9 @@
 # -0.714358568 +- 18.1786944j (independent 50-digit computation) is what an
 # unbalanced eigenvalue solver gets wrong in the fourth digit (docs/accuracy.md).
 # u is ~1e12 times more sensitive to the state than the state is to the
-# tolerance here: the run's accuracy check (accuracy: below, or
-# rlfj simulate --accuracy) reports how well the logged u is known.
+# tolerance here: the run's accuracy check (on by default for a run this
+# short) reports how well the logged u is known. Slow: about 4 minutes at
+# rtol 1e-10 (1.6 M CVODE steps), its check at 1e-12 another 15 s.
 name: paper_imi2_stiff
 description: Table II with k_n2 = 0.15, k_f1 = 2, Psi = [1.3, 3.7], k = [3.05, 3.25]; eq. (98) chirp, continuous, 1 s
 robot: imi2
