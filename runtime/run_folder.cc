@@ -57,6 +57,7 @@ json OptionsJson(const SimulationOptions& o) {
              {{"max_abs_u", o.stop_when.max_abs_u},
               {"max_abs_error", o.stop_when.max_abs_error},
               {"max_wall_seconds", o.stop_when.max_wall_seconds}}},
+            {"output_at_steps", o.output_at_steps},
             {"integrator", "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian"}};
   if (o.mode == SimulationMode::kSampledData) {
     if (o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint)
@@ -214,6 +215,7 @@ std::string SummaryMarkdown(const json& meta, const RunSummary* summary) {
   }
   if (paper)
     md += "\nPaper values: Table I, proposed (adaptive PSFB) controller, on the IMI arm at 2.5 kHz.\n";
+  md += AccuracyMarkdown(meta);
   return md;
 }
 
@@ -305,6 +307,12 @@ RunOutcome RunScenario(const Scenario& s, const std::string& run_dir, const RunO
     out.summary = SummariseLog(log, s.robot->dof, s.steady_state_window);
     out.has_summary = true;
     meta["summary"] = SummaryJson(out.summary);
+    if (s.accuracy.Enabled(o.t_final - o.t0)) {
+      const Plant plant(*s.robot, s.plant);
+      out.accuracy = CheckAccuracy(plant, *s.controller, *s.trajectory, s.initial, o, log, s.accuracy,
+                                   s.steady_state_window);
+      meta["accuracy"] = AccuracyJson(*out.accuracy);
+    }
   }
   folder.WriteFile("meta.json", meta.dump(2) + "\n");
   folder.WriteFile("summary.md", SummaryMarkdown(meta, out.has_summary ? &out.summary : nullptr));

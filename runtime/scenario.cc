@@ -253,7 +253,7 @@ Scenario Parse(const YamlField& root, const std::string& text) {
   if (!root.node().IsMap()) root.Fail("expected a mapping at the top level");
   root.CheckKeys({"name", "description", "robot", "controller", "trajectory", "duration", "t0", "mode", "sample_rate",
                   "controller_discretisation", "inter_sample_method", "measurement", "torque_limit", "initial_state",
-                  "tolerances", "plant", "outputs", "stop_when"});
+                  "tolerances", "plant", "outputs", "stop_when", "accuracy"});
   Scenario s;
   s.file = root.file();
   s.source_text = text;
@@ -341,6 +341,10 @@ Scenario Parse(const YamlField& root, const std::string& text) {
     if (out["plots"].present()) s.plots = out["plots"].AsBool();
     if (out["max_log_bytes"].present())
       s.max_log_bytes = out["max_log_bytes"].AsDoubleIn(L::kMinLogBytesCap, L::kMaxLogBytesCap);
+  }
+  if (root["accuracy"].present()) {
+    s.accuracy = ReadAccuracyOptions(root["accuracy"], o.t0, o.t_final);
+    o.output_at_steps = s.accuracy.output_at_steps;
   }
   CheckRunSize(root, s);
   CheckFirstEvaluation(root, s);

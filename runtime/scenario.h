@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/accuracy_options.h"
 #include "runtime/controller.h"
 #include "runtime/plant.h"
 #include "runtime/robot_model.h"
@@ -50,6 +51,7 @@ namespace rlfj {
 //     theta: {t4: 0.8}                # by parameter name
 //     J: [..]                         # B, K_m likewise; one value or one per joint
 //   outputs: {log_rate: 100, steady_state_window: 10, plots: true, max_log_bytes: 1e9}
+//   accuracy: {check: auto, window: [t0, t1], tighten: 100}   # runtime/accuracy_options.h
 //   stop_when: {max_abs_u: 1e6, max_abs_error: 10, max_wall_seconds: 3600}  # divergence
 //                                     # guard (StopWhen); each positive and finite
 //
