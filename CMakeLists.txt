@@ -58,6 +58,7 @@ add_subdirectory(codegen)
 add_subdirectory(runtime)
 add_subdirectory(verify)
 add_subdirectory(identify)
+add_subdirectory(deploy)
 add_subdirectory(cli)
 
 if(RLFJ_BUILD_TESTS)

@@ -47,3 +47,29 @@ target_include_directories(identify_bench PRIVATE ${RLFJ_SOURCE_ROOT})
 target_compile_options(identify_bench PRIVATE -O3)
 target_compile_definitions(identify_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
 target_link_libraries(identify_bench PRIVATE benchmark::benchmark rlfj_identify)
+
+# The exported controllers (rlfj export controller, deploy/) per step, next to
+# the registry's derivative. The exports are written at build time and
+# compiled as a hardware build would compile them (C++17, -O2, no
+# exceptions), not with the bench flags.
+set(RLFJ_BENCH_EXPORT_OBJECTS "")
+set(RLFJ_BENCH_EXPORT_DIRS "")
+foreach(pair imi2_psfb imi2_ofb planar3_psfb planar3_ofb)
+  string(REPLACE "_" ";" parts ${pair})
+  list(GET parts 0 robot)
+  list(GET parts 1 controller)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/export/${pair})
+  add_custom_command(OUTPUT ${dir}/${pair}.h ${dir}/${pair}.hpp ${dir}/${pair}.cpp
+    COMMAND $<TARGET_FILE:rlfj> export controller ${robot} --controller ${controller} -o ${dir}
+    DEPENDS rlfj WORKING_DIRECTORY ${RLFJ_SOURCE_ROOT}
+    COMMENT "rlfj export controller ${robot} --controller ${controller}")
+  add_library(bench_export_${pair} OBJECT ${dir}/${pair}.cpp)
+  set_target_properties(bench_export_${pair} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(bench_export_${pair} PRIVATE -O2 -fno-exceptions -fno-rtti -ffp-contract=off)
+  list(APPEND RLFJ_BENCH_EXPORT_OBJECTS $<TARGET_OBJECTS:bench_export_${pair}>)
+  list(APPEND RLFJ_BENCH_EXPORT_DIRS ${dir})
+endforeach()
+add_executable(export_bench export_bench.cc ${RLFJ_BENCH_EXPORT_OBJECTS})
+target_include_directories(export_bench PRIVATE ${RLFJ_SOURCE_ROOT} ${RLFJ_BENCH_EXPORT_DIRS})
+target_compile_options(export_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
+target_link_libraries(export_bench PRIVATE benchmark::benchmark rlfj_verify rlfj_runtime)

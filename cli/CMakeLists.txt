@@ -23,3 +23,8 @@ add_library(rlfj_cli_identify identify_command.cc)
 target_include_directories(rlfj_cli_identify PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_cli_identify PUBLIC rlfj_identify PRIVATE fmt::fmt)
 target_link_libraries(rlfj PRIVATE rlfj_cli_identify)
+# `rlfj export controller` (deploy/).
+add_library(rlfj_cli_export export_command.cc)
+target_include_directories(rlfj_cli_export PUBLIC ${RLFJ_SOURCE_ROOT})
+target_link_libraries(rlfj_cli_export PUBLIC rlfj_deploy rlfj_sim PRIVATE fmt::fmt yaml-cpp)
+target_link_libraries(rlfj PRIVATE rlfj_cli_export)

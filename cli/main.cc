@@ -3,6 +3,7 @@
 
 #include "cli/codegen_command.h"
 #include "cli/eval_command.h"
+#include "cli/export_command.h"
 #include "cli/identify_command.h"
 #include "cli/run_guarded.h"
 #include "cli/simulate_command.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
       rlfj::cli::AddTuneCommand(app),
       rlfj::cli::AddSimulateCommand(app),
       rlfj::cli::AddIdentifyCommand(app),
+      rlfj::cli::AddExportCommand(app),
   };
   CLI11_PARSE(app, argc, argv);
   return rlfj::cli::RunGuarded([&]() -> int {

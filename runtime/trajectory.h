@@ -48,6 +48,7 @@ struct SmoothStartParameters {
 class SmoothStartChirp final : public Trajectory {
  public:
   explicit SmoothStartChirp(SmoothStartParameters p);
+  const SmoothStartParameters& parameters() const { return p_; }
   int dof() const override { return static_cast<int>(p_.amplitude.size()); }
   std::string description() const override;
   void Evaluate(double t, TrajectoryJet<double>* jet) const override;
@@ -62,6 +63,7 @@ class SmoothStartChirp final : public Trajectory {
 class SmoothStartEnvelope final : public Trajectory {
  public:
   explicit SmoothStartEnvelope(SmoothStartParameters p);
+  const SmoothStartParameters& parameters() const { return p_; }
   int dof() const override { return static_cast<int>(p_.amplitude.size()); }
   std::string description() const override;
   void Evaluate(double t, TrajectoryJet<double>* jet) const override;
@@ -85,6 +87,8 @@ class FourierTrajectory final : public Trajectory {
   // Throws std::invalid_argument when a joint's a and b differ in length or
   // ω_f is not positive.
   FourierTrajectory(double omega_f, std::vector<FourierJoint> joints);
+  double omega_f() const { return omega_f_; }
+  const std::vector<FourierJoint>& joints() const { return joints_; }
   int dof() const override { return static_cast<int>(joints_.size()); }
   std::string description() const override;
   void Evaluate(double t, TrajectoryJet<double>* jet) const override;

@@ -50,3 +50,55 @@ rlfj_add_test(adaptive_estimates_test SOURCES adaptive_estimates_test.cc LIBS rl
 rlfj_add_test(reference_values_test SOURCES reference_values_test.cc LIBS rlfj_identify)
 rlfj_add_test(report_test SOURCES report_test.cc LIBS rlfj_identify)
 rlfj_add_test(identify_command_test SOURCES identify_command_test.cc LIBS rlfj_identify)
+
+# rlfj export controller (deploy/, docs/deployment.md). Each case is exported
+# at build time by the rlfj binary from the source root (so the export's text
+# does not depend on the build folder), compiled as C++17 on its own and
+# driven against the simulator's sampled controller over the scenario's run.
+enable_language(C)
+rlfj_add_test(export_test SOURCES export_test.cc LIBS rlfj_cli_export)
+set(RLFJ_EXPORT_CASES
+  "ofb_imi2|imi2|ofb|complete"
+  "psfb_imi2_30khz|imi2|psfb|complete"
+  "paper_imi2|imi2|psfb|"
+  "paper_imi2_tuned_emk|imi2|emk|")
+foreach(case ${RLFJ_EXPORT_CASES})
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 scenario)
+  list(GET fields 1 robot)
+  list(GET fields 2 controller)
+  list(LENGTH fields count)
+  set(complete "")
+  if(count GREATER 3)
+    list(GET fields 3 complete)
+  endif()
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/export/${scenario})
+  set(base ${robot}_${controller})
+  add_custom_command(OUTPUT ${dir}/${base}.h ${dir}/${base}.hpp ${dir}/${base}.cpp
+    COMMAND $<TARGET_FILE:rlfj> export controller ${robot} --controller ${controller}
+            --scenario scenarios/${scenario}.yaml -o ${dir}
+    DEPENDS rlfj ${RLFJ_SOURCE_ROOT}/scenarios/${scenario}.yaml
+    WORKING_DIRECTORY ${RLFJ_SOURCE_ROOT}
+    COMMENT "rlfj export controller ${robot} --controller ${controller} --scenario scenarios/${scenario}.yaml")
+  # The export as a hardware build would compile it: C++17, no exceptions, no
+  # RTTI, no include path; no FMA contraction, as in the simulator.
+  add_library(export_${scenario} OBJECT ${dir}/${base}.cpp)
+  set_target_properties(export_${scenario} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(export_${scenario} PRIVATE -pedantic -fno-exceptions -fno-rtti -ffp-contract=off)
+  rlfj_add_test(export_equivalence_${scenario} SOURCES export_equivalence_test.cc
+                $<TARGET_OBJECTS:export_${scenario}> LIBS rlfj_sim)
+  target_include_directories(export_equivalence_${scenario} PRIVATE ${dir})
+  target_compile_definitions(export_equivalence_${scenario} PRIVATE
+    RLFJ_EXPORT_HPP="${base}.hpp" RLFJ_EXPORT_NS=rlfj::exported::${robot}::${controller}
+    RLFJ_EXPORT_SCENARIO="scenarios/${scenario}.yaml")
+  if(complete)
+    target_compile_definitions(export_equivalence_${scenario} PRIVATE RLFJ_EXPORT_EXPECT_COMPLETE)
+  endif()
+endforeach()
+# The OFB export compiled by hand with the brief's flags, in C too, and linked
+# by the C compiler against libm alone.
+add_test(NAME export_compile_check
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/export/ofb_imi2 -DBASE=imi2_ofb
+          -DCXX=${CMAKE_CXX_COMPILER} -DCC=${CMAKE_C_COMPILER} -DNM=${CMAKE_NM}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export_compile_check -DLOOP=${CMAKE_CURRENT_SOURCE_DIR}/export_c_loop.c.in
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/export_compile_check.cmake)
