@@ -8,6 +8,7 @@
 #   - the object's undefined symbols are libm's alone (no allocation, no
 #     exceptions, no I/O, no C++ runtime).
 # Usage: cmake -DDIR= -DBASE= -DCXX= -DCC= -DNM= -DWORK= -DLOOP= -P export_compile_check.cmake
+cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 foreach(ext h hpp cpp)
@@ -15,9 +16,9 @@ foreach(ext h hpp cpp)
 endforeach()
 string(TOUPPER "rlfj_${BASE}" M)
 file(READ ${LOOP} loop)
-string(REPLACE "@BASE@" "${BASE}" loop "${loop}")
-string(REPLACE "@P@" "rlfj_${BASE}" loop "${loop}")
-string(REPLACE "@M@" "${M}" loop "${loop}")
+string(REPLACE "%BASE%" "${BASE}" loop "${loop}")
+string(REPLACE "%P%" "rlfj_${BASE}" loop "${loop}")
+string(REPLACE "%M%" "${M}" loop "${loop}")
 file(WRITE ${WORK}/loop.c "${loop}")
 file(WRITE ${WORK}/check_hpp.cc "#include \"${BASE}.hpp\"\nint main() { return 0; }\n")
 
