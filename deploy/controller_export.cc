@@ -249,8 +249,11 @@ std::map<std::string, std::string> RenderControllerExport(const ControllerExport
        "// results bit-identical to the simulator's.\n";
   c += "#include \"" + base + ".h\"\n\n#include <cmath>\n\nnamespace {\n\n";
   c += "[[maybe_unused]] bool InOpenUnitInterval(double v) { return v > -1.0 && v < 1.0; }\n\n";
-  c += "bool AllFinite(const double* v, int size) {\n  for (int i = 0; i < size; ++i)\n"
-       "    if (!std::isfinite(v[i])) return false;\n  return true;\n}\n\n";
+  // std::isfinite(v) is |v| <= DBL_MAX (false for NaN); written so, and
+  // without branches, the checks cost a fraction of a cycle per value.
+  c += "int Finite(double v) { return std::fabs(v) <= 1.7976931348623157e308; }\n\n";
+  c += "int AllFinite(const double* v, int size) {\n  int finite = 1;\n  for (int i = 0; i < size; ++i) finite &= "
+       "Finite(v[i]);\n  return finite;\n}\n\n";
   c += "// The generated derivative: u and xdot; i+1 when |y_i| >= 1.\n";
   c += "int Derivative(const @P_sample* s, const @P_gains* g, const @P_x* x, double* u, double* x_dot) {\n";
   c += "  (void)s;\n  (void)g;\n  (void)x;\n";
@@ -269,9 +272,9 @@ std::map<std::string, std::string> RenderControllerExport(const ControllerExport
   c += "int @P_step(const @P_sample* s, @P_state* state, @P_output* out) {\n";
   c += "  double u[" + sn + "];\n  double x_dot[" + sN + "];\n";
   c += "  int status = Derivative(s, &state->gains, &state->x, u, x_dot);\n";
-  c += "  if (status == 0) {\n    double x[" + sN + "];\n    @P_x_to_array(&state->x, x);\n";
-  c += "    if (!AllFinite(u, " + sn + ") || !AllFinite(x_dot, " + sN + ") || !AllFinite(x, " + sN + "))\n";
-  c += "      status = " + M + "_NON_FINITE;\n";
+  c += "  if (status == 0) {\n    int finite = AllFinite(u, " + sn + ") & AllFinite(x_dot, " + sN + ");\n";
+  for (int j = 0; j < N; ++j) c += "    finite &= Finite(state->x." + Element("x", states, j).substr(3) + ");\n";
+  c += "    if (!finite)\n      status = " + M + "_NON_FINITE;\n";
   c += "    else if (!(std::isfinite(s->dt) && s->dt >= 0.0))\n      status = " + M + "_BAD_PERIOD;\n  }\n";
   c += "  if (status != 0) {\n    for (int i = 0; i < " + sn + "; ++i) out->u[i] = 0.0;\n    return status;\n  }\n";
   for (int j = 0; j < N; ++j)

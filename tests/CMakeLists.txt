@@ -90,7 +90,7 @@ foreach(case ${RLFJ_EXPORT_CASES})
   target_include_directories(export_equivalence_${scenario} PRIVATE ${dir})
   target_compile_definitions(export_equivalence_${scenario} PRIVATE
     RLFJ_EXPORT_HPP="${base}.hpp" RLFJ_EXPORT_NS=rlfj::exported::${robot}::${controller}
-    RLFJ_EXPORT_SCENARIO="scenarios/${scenario}.yaml")
+    RLFJ_EXPORT_SCENARIO="scenarios/${scenario}.yaml" RLFJ_EXPORT_CASE=${scenario})
   if(complete)
     target_compile_definitions(export_equivalence_${scenario} PRIVATE RLFJ_EXPORT_EXPECT_COMPLETE)
   endif()

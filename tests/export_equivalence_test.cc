@@ -5,7 +5,7 @@
 // generator for q_d's jet, the simulator's measured q, q_m and the sample
 // period t_k+1 − t_k) and must return the same u, the same status and the
 // same next state, bit for bit. Compiled once per export (see CMakeLists):
-// RLFJ_EXPORT_HPP, RLFJ_EXPORT_NS and RLFJ_EXPORT_SCENARIO select it.
+// RLFJ_EXPORT_HPP, RLFJ_EXPORT_NS, RLFJ_EXPORT_SCENARIO and RLFJ_EXPORT_CASE select it.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -74,7 +74,8 @@ struct Pending {
   ControllerStatus status;
 };
 
-TEST(ExportEquivalence, BitIdenticalToTheSampledControllerOverTheWholeRun) {
+// Named after the scenario (RLFJ_EXPORT_CASE), so that the four executables' tests differ.
+TEST(ExportEquivalence, RLFJ_EXPORT_CASE) {
   const Scenario s = LoadScenario(RLFJ_EXPORT_SCENARIO);
   ASSERT_EQ(s.options.mode, SimulationMode::kSampledData);
   ASSERT_EQ(s.options.discretisation, ControllerDiscretisation::kForwardEuler);
