@@ -61,10 +61,16 @@ add_subdirectory(identify)
 add_subdirectory(deploy)
 add_subdirectory(cli)
 
+
 if(RLFJ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 if(RLFJ_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+# After tests/: its pytest suite is a ctest test.
+option(RLFJ_BUILD_PYTHON "Build the Python module rlfj (needs python3-pybind11)" ON)
+if(RLFJ_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -95,6 +95,20 @@ foreach(case ${RLFJ_EXPORT_CASES})
     target_compile_definitions(export_equivalence_${scenario} PRIVATE RLFJ_EXPORT_EXPECT_COMPLETE)
   endif()
 endforeach()
+# The exported trajectory generator, from a Fourier scenario (continuous mode:
+# only its trajectory and gains are used here).
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/export/adaptive_fourier_imi2)
+add_custom_command(OUTPUT ${dir}/imi2_psfb.h ${dir}/imi2_psfb.hpp ${dir}/imi2_psfb.cpp
+  COMMAND $<TARGET_FILE:rlfj> export controller imi2 --scenario scenarios/adaptive_fourier_imi2.yaml -o ${dir}
+  DEPENDS rlfj ${RLFJ_SOURCE_ROOT}/scenarios/adaptive_fourier_imi2.yaml
+  WORKING_DIRECTORY ${RLFJ_SOURCE_ROOT}
+  COMMENT "rlfj export controller imi2 --scenario scenarios/adaptive_fourier_imi2.yaml")
+add_library(export_adaptive_fourier_imi2 OBJECT ${dir}/imi2_psfb.cpp)
+set_target_properties(export_adaptive_fourier_imi2 PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+target_compile_options(export_adaptive_fourier_imi2 PRIVATE -pedantic -fno-exceptions -fno-rtti -ffp-contract=off)
+rlfj_add_test(export_trajectory_test SOURCES export_trajectory_test.cc
+              $<TARGET_OBJECTS:export_adaptive_fourier_imi2> LIBS rlfj_sim)
+target_include_directories(export_trajectory_test PRIVATE ${dir})
 # The OFB export compiled by hand with the brief's flags, in C too, and linked
 # by the C compiler against libm alone.
 add_test(NAME export_compile_check

@@ -1,0 +1,34 @@
+# The Python module `rlfj` (issue 12): pybind11 from Debian's python3-pybind11,
+# numpy arrays in and out. The libraries it links are built
+# position-independent so that they can go into the extension module.
+find_package(Python3 COMPONENTS Interpreter Development)
+if(Python3_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -m pybind11 --cmakedir OUTPUT_VARIABLE RLFJ_PYBIND11_DIR
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
+  if(rc EQUAL 0)
+    set(pybind11_DIR ${RLFJ_PYBIND11_DIR})
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(NOT pybind11_FOUND)
+  message(STATUS "rlfj: python3-pybind11 not found, the Python module is not built")
+  return()
+endif()
+
+set_property(TARGET rlfj_core rlfj_robots rlfj_runtime PROPERTY POSITION_INDEPENDENT_CODE ON)
+# rlfj.eval is `rlfj eval` (cli/eval_command.cc, compiled in here rather than
+# linking rlfj_cli, which would pull in codegen and verify).
+pybind11_add_module(rlfj_python rlfj_module.cc ${RLFJ_SOURCE_ROOT}/cli/eval_command.cc)
+set_target_properties(rlfj_python PROPERTIES OUTPUT_NAME rlfj LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(rlfj_python PRIVATE ${RLFJ_SOURCE_ROOT})
+target_link_libraries(rlfj_python PRIVATE rlfj_runtime rlfj_robots rlfj_core nlohmann_json::nlohmann_json)
+set(RLFJ_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "where cmake --install puts the rlfj module")
+install(TARGETS rlfj_python LIBRARY DESTINATION ${RLFJ_PYTHON_INSTALL_DIR})
+
+if(RLFJ_BUILD_TESTS)
+  add_test(NAME python_rlfj COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
+           WORKING_DIRECTORY ${RLFJ_SOURCE_ROOT})
+  set_tests_properties(python_rlfj PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};RLFJ_EXE=$<TARGET_FILE:rlfj>")
+endif()
