@@ -144,6 +144,18 @@ TEST(RenderExport, FilesAreDeterministicAndTheCommandWritesThem) {
   fs::remove_all(dir);
 }
 
+TEST(RenderExport, EveryGeneratedControllerOfThisBuildExports) {
+  int exported = 0;
+  for (const RobotModel& r : Robots())
+    for (const char* controller : {"psfb", "emk", "ofb"}) {
+      if (!(std::string(controller) == "ofb" ? r.ofb : r.psfb).available) continue;
+      const auto files = cli::RenderExport(r.name, controller, "");
+      EXPECT_EQ(files.size(), 4u) << r.name << " " << controller;
+      ++exported;
+    }
+  EXPECT_GE(exported, 12);  // imi2, imi2_printed, planar3, spong1: psfb, emk, ofb
+}
+
 TEST(RenderExport, IncludesNothingButItsOwnHeaderAndCmath) {
   for (const char* controller : {"psfb", "emk", "ofb"}) {
     const auto files = cli::RenderExport("imi2", controller, "");
