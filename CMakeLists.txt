@@ -59,6 +59,8 @@ add_subdirectory(runtime)
 add_subdirectory(verify)
 add_subdirectory(identify)
 add_subdirectory(cli)
+# install() and find_package(rlfj) (docs/library.md).
+include(cmake/rlfjInstall.cmake)
 
 if(RLFJ_BUILD_TESTS)
   enable_testing()

@@ -10,8 +10,13 @@ add_library(rlfj_cli eval_command.cc scenario_gains.cc tune_command.cc verify_co
 target_include_directories(rlfj_cli PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_cli PUBLIC rlfj_verify rlfj_runtime rlfj_codegen nlohmann_json::nlohmann_json PRIVATE fmt::fmt yaml-cpp)
 
+# Loadable robot modules from the CLI (codegen builds them, lookups announce them).
+add_library(rlfj_cli_modules robot_modules.cc)
+target_include_directories(rlfj_cli_modules PUBLIC ${RLFJ_SOURCE_ROOT})
+target_link_libraries(rlfj_cli_modules PUBLIC rlfj_robots PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
 add_executable(rlfj main.cc)
-target_link_libraries(rlfj PRIVATE rlfj_cli_codegen rlfj_cli fmt::fmt)
+target_link_libraries(rlfj PRIVATE rlfj_cli_codegen rlfj_cli rlfj_cli_modules fmt::fmt)
 
 # `rlfj simulate` and `rlfj report` (runtime/run_folder.h).
 add_library(rlfj_cli_simulate simulate_command.cc)

@@ -8,17 +8,19 @@
 
 namespace rlfj::cli {
 
-std::function<int()> AddCodegenCommand(CLI::App& app) {
+std::function<int()> AddCodegenCommand(CLI::App& app, AfterCodegen after) {
   struct Options {
     std::string yaml, out;
     bool force = false;
+    bool no_module = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("codegen", "derive a robot's model from its description and emit C++");
   cmd->add_option("description", o->yaml, "plant description (robots/X.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->out, "output folder (default generated/<name>)");
   cmd->add_flag("--force", o->force, "replace an output folder that was not written by rlfj codegen");
-  return [o, cmd]() -> int {
+  if (after) cmd->add_flag("--no-module", o->no_module, "do not compile the loadable robot module");
+  return [o, cmd, after]() -> int {
     if (!*cmd) return -1;
     const PlantDescription d = LoadDescription(o->yaml);
     const std::string out = o->out.empty() ? "generated/" + d.name : o->out;
@@ -35,6 +37,7 @@ std::function<int()> AddCodegenCommand(CLI::App& app) {
     fmt::print("  {:<26} {:>8} {:>6} {:>7}\n", "function", "outputs", "temps", "flops");
     for (const auto& f : r.functions)
       fmt::print("  {:<26} {:>8} {:>6} {:>7}\n", f.name, f.outputs, f.temporaries, f.flops);
+    if (after && !o->no_module) after(out);
     return 0;
   };
 }

@@ -4,6 +4,7 @@
 #include "cli/codegen_command.h"
 #include "cli/eval_command.h"
 #include "cli/identify_command.h"
+#include "cli/robot_modules.h"
 #include "cli/run_guarded.h"
 #include "cli/simulate_command.h"
 #include "cli/tune_command.h"
@@ -13,8 +14,9 @@ int main(int argc, char** argv) {
   CLI::App app{"rlfj: symbolic code generation, simulation, identification and verification for rigid-link "
                "flexible-joint robots"};
   app.require_subcommand(1);
+  rlfj::cli::AnnounceLoadedRobots();
   const std::function<int()> commands[] = {
-      rlfj::cli::AddCodegenCommand(app),
+      rlfj::cli::AddCodegenCommand(app, rlfj::cli::BuildModuleAfterCodegen),
       rlfj::cli::AddVerifyCommand(app),
       rlfj::cli::AddEvalCommand(app),
       rlfj::cli::AddTuneCommand(app),

@@ -13,6 +13,7 @@
 #include "codegen/emitter.h"
 #include "codegen/ofb.h"
 #include "codegen/psfb.h"
+#include "core/fnv1a.h"
 
 namespace rlfj {
 namespace {
@@ -240,13 +241,7 @@ std::string RenderController(const PlantDescription& d, const ControllerDerivati
 
 }  // namespace
 
-std::string SourceHash(const std::string& text) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+std::string SourceHash(const std::string& text) { return Fnv1a64Hex(text); }
 
 CodegenResult RenderRobot(const PlantDescription& d, const std::string& source_label) {
   CodegenResult result;

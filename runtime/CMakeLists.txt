@@ -60,8 +60,25 @@ if(RLFJ_SANITIZE)
   set_property(SOURCE ${RLFJ_ROBOT_SOURCES} APPEND PROPERTY COMPILE_OPTIONS "-fno-sanitize=address,undefined")
 endif()
 
+# Loadable robot modules (runtime/robot_module.h): compiled with the compiler
+# rlfj is configured with, recorded here; no generated code in this library.
+file(CONFIGURE OUTPUT ${RLFJ_REGISTRY_DIR}/runtime/module_toolchain.h CONTENT
+"#pragma once
+// Written by CMake (runtime/CMakeLists.txt): how rlfj compiles robot modules.
+namespace rlfj::module_toolchain {
+inline constexpr const char* kCompiler = \"${CMAKE_CXX_COMPILER}\";
+inline constexpr const char* kSourceIncludeDir = \"${RLFJ_SOURCE_ROOT}\";
+}  // namespace rlfj::module_toolchain
+")
+add_library(rlfj_robot_modules robot_module.cc run_process.cc)
+target_include_directories(rlfj_robot_modules PUBLIC $<BUILD_INTERFACE:${RLFJ_SOURCE_ROOT}>
+                           PRIVATE $<BUILD_INTERFACE:${RLFJ_REGISTRY_DIR}>)
+target_link_libraries(rlfj_robot_modules PUBLIC ${CMAKE_DL_LIBS} PRIVATE rlfj_core nlohmann_json::nlohmann_json)
+
 add_library(rlfj_robots robot_registry.cc ${RLFJ_ROBOT_SOURCES})
-target_include_directories(rlfj_robots PUBLIC ${RLFJ_SOURCE_ROOT} PRIVATE ${RLFJ_REGISTRY_DIR})
+target_include_directories(rlfj_robots PUBLIC $<BUILD_INTERFACE:${RLFJ_SOURCE_ROOT}>
+                           PRIVATE $<BUILD_INTERFACE:${RLFJ_REGISTRY_DIR}>)
+target_link_libraries(rlfj_robots PUBLIC rlfj_robot_modules)
 set_property(GLOBAL PROPERTY RLFJ_ROBOT_NAMES "${RLFJ_ROBOT_NAMES}")
 
 # The generated controllers as rlfj::Controller, and their gains.

@@ -71,6 +71,9 @@ struct GeneratedControllerInfo {
 struct RobotModel {
   std::string name;
   std::string source_hash;
+  // Where the registry found it: "built-in", "registered" (RegisterRobot) or
+  // "module PATH" (runtime/robot_module.h); set by the registry, not by codegen.
+  std::string origin;
   int dof = 0;
   int num_params = 0;       // p, size of θ
   int num_base_params = 0;  // p_b, size of θ_b
@@ -92,7 +95,9 @@ struct RobotModel {
 // Every robot found in generated/ when the project was configured.
 const std::vector<RobotModel>& Robots();
 
-// The robot called `name`; throws std::invalid_argument listing the known
+// The robot called `name`: a built-in one, one registered with RegisterRobot,
+// or a loadable module found in generated/NAME/ or in RLFJ_ROBOT_PATH
+// (runtime/robot_registry.h). Throws std::invalid_argument listing the known
 // robots when there is none.
 const RobotModel& FindRobot(std::string_view name);
 
@@ -117,7 +122,10 @@ const RobotModel& FindRobot(std::string_view name);
     return fn;                                                                                \
   }()
 
-#define RLFJ_ROBOT_MODEL(robot)                                                                       \
+// Everything of RLFJ_ROBOT_MODEL but the model functions, so that a loadable
+// module can instantiate the functions for double and complex in separate
+// translation units (compiled in parallel).
+#define RLFJ_ROBOT_MODEL_DATA(robot)                                                                  \
   [] {                                                                                                \
     namespace g = ::rlfj::generated::robot;                                                           \
     ::rlfj::RobotModel m;                                                                             \
@@ -135,6 +143,13 @@ const RobotModel& FindRobot(std::string_view name);
     m.K_m.assign(std::begin(g::kK_m), std::end(g::kK_m));                                             \
     m.J_bar = g::kJ_bar;                                                                              \
     m.K_m_bar = g::kK_m_bar;                                                                          \
+    return m;                                                                                         \
+  }()
+
+#define RLFJ_ROBOT_MODEL(robot)                                                                       \
+  [] {                                                                                                \
+    namespace g = ::rlfj::generated::robot;                                                           \
+    ::rlfj::RobotModel m = RLFJ_ROBOT_MODEL_DATA(robot);                                              \
     m.f = RLFJ_MODEL_FUNCTIONS(g, double);                                                            \
     m.c = RLFJ_MODEL_FUNCTIONS(g, std::complex<double>);                                              \
     return m;                                                                                         \
@@ -149,8 +164,9 @@ const RobotModel& FindRobot(std::string_view name);
     return fn;                                \
   }()
 
-// The GeneratedControllerInfo of namespace rlfj::generated::ROBOT::KIND.
-#define RLFJ_CONTROLLER_INFO(robot, kind_)                                                               \
+// The GeneratedControllerInfo of namespace rlfj::generated::ROBOT::KIND
+// without its functions (see RLFJ_ROBOT_MODEL_DATA).
+#define RLFJ_CONTROLLER_INFO_DATA(robot, kind_)                                                          \
   [] {                                                                                                   \
     namespace g = ::rlfj::generated::robot::kind_;                                                       \
     ::rlfj::GeneratedControllerInfo info;                                                                \
@@ -166,6 +182,14 @@ const RobotModel& FindRobot(std::string_view name);
     for (const auto& b : g::kGainBlocks) info.gain_blocks.push_back({b.name, b.offset, b.rows, b.cols});   \
     for (const auto& b : g::kIntermediateBlocks)                                                         \
       info.intermediate_blocks.push_back({b.name, b.offset, b.rows, b.cols});                            \
+    return info;                                                                                         \
+  }()
+
+// The GeneratedControllerInfo of namespace rlfj::generated::ROBOT::KIND.
+#define RLFJ_CONTROLLER_INFO(robot, kind_)                                                               \
+  [] {                                                                                                   \
+    namespace g = ::rlfj::generated::robot::kind_;                                                       \
+    ::rlfj::GeneratedControllerInfo info = RLFJ_CONTROLLER_INFO_DATA(robot, kind_);                      \
     info.f = RLFJ_CONTROLLER_FUNCTIONS(g, double);                                                       \
     info.c = RLFJ_CONTROLLER_FUNCTIONS(g, std::complex<double>);                                         \
     return info;                                                                                         \

@@ -50,3 +50,15 @@ rlfj_add_test(adaptive_estimates_test SOURCES adaptive_estimates_test.cc LIBS rl
 rlfj_add_test(reference_values_test SOURCES reference_values_test.cc LIBS rlfj_identify)
 rlfj_add_test(report_test SOURCES report_test.cc LIBS rlfj_identify)
 rlfj_add_test(identify_command_test SOURCES identify_command_test.cc LIBS rlfj_identify)
+
+# Loadable robot modules and the installed package (issue 11).
+rlfj_add_test(robot_module_test SOURCES robot_module_test.cc LIBS rlfj_robots nlohmann_json::nlohmann_json)
+target_compile_definitions(robot_module_test PRIVATE RLFJ_TEST_MODULE_CACHE="${CMAKE_CURRENT_BINARY_DIR}/module_cache")
+# A sanitized rlfj's static libraries would need the sanitizers in the
+# example's link too; the example is about the package, not the sanitizers.
+if(NOT RLFJ_SANITIZE)
+  add_test(NAME downstream_example
+    COMMAND ${CMAKE_COMMAND} -DRLFJ_BUILD_DIR=${CMAKE_BINARY_DIR} -DRLFJ_SOURCE_DIR=${RLFJ_SOURCE_ROOT}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream_example -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream_example.cmake)
+  set_tests_properties(downstream_example PROPERTIES TIMEOUT 900)
+endif()
