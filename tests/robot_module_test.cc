@@ -105,7 +105,7 @@ TEST_F(RobotModule, CodegenBuildsAModuleThatFindRobotLoadsFromTheSearchPath) {
   EXPECT_NE(Slurp(tmp.path() / "codegen.out").find("module " + (dir / "module.so").string()), std::string::npos);
   EXPECT_EQ(ModuleProblem(dir, DefaultModuleToolchain()), "");
 
-  setenv("RLFJ_ROBOT_PATH", (tmp.path() / "elsewhere:" + gen.string()).c_str(), 1);
+  setenv("RLFJ_ROBOT_PATH", ((tmp.path() / "elsewhere").string() + ":" + gen.string()).c_str(), 1);
   const RobotModel& m = FindRobot(kModuleRobot);
   unsetenv("RLFJ_ROBOT_PATH");
   EXPECT_EQ(m.origin, "module " + fs::absolute(dir / "module.so").lexically_normal().string());
