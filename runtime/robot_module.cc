@@ -257,13 +257,17 @@ ModuleBuild BuildRobotModule(const fs::path& dir, const ModuleToolchain& tc) {
       log += "$ " + JoinFlags(link) + "\n" + results.back().output;
       if (results.back().exit_code != 0) failed = static_cast<int>(results.size());
     }
-    WriteAtomically(tmp / "build.log", log);
     if (failed) {
+      // Keep the log, not the half-built folder.
+      const fs::path failed_log = cache / (key + "-failed.log");
+      WriteAtomically(failed_log, log);
+      fs::remove_all(tmp);
       const ProcessResult& r = results[static_cast<size_t>(failed - 1)];
       throw std::runtime_error("robot '" + robot + "': compiling its generated code into a module failed (" +
                                tc.compiler + " exited with " + std::to_string(r.exit_code) + "):\n" +
-                               Head(r.output, 20) + "\nfull log: " + (tmp / "build.log").string());
+                               Head(r.output, 20) + "\nfull log: " + failed_log.string());
     }
+    WriteAtomically(tmp / "build.log", log);
     std::error_code ec;
     fs::rename(tmp, entry, ec);
     if (ec) fs::remove_all(tmp);  // another process cached the same key first

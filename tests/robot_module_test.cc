@@ -65,10 +65,14 @@ class RobotModule : public ::testing::Test {
     const auto pos = yaml.find("\nname: spong1\n");
     ASSERT_NE(pos, std::string::npos);
     yaml.replace(pos, 14, std::string("\nname: ") + kModuleRobot + "\n");
-    Spit(tmp.path() / "robot.yaml", yaml);
+    // Under robots/, so that the generated header records the same source
+    // label in every test (and the module cache is shared between them).
+    const fs::path yaml_path = tmp.path() / "robots" / (std::string(kModuleRobot) + ".yaml");
+    fs::create_directories(yaml_path.parent_path());
+    Spit(yaml_path, yaml);
     gen = tmp.path() / "gen";
     dir = gen / kModuleRobot;
-    const std::string cmd = std::string(RLFJ_EXE) + " codegen " + (tmp.path() / "robot.yaml").string() + " -o " +
+    const std::string cmd = std::string(RLFJ_EXE) + " codegen " + yaml_path.string() + " -o " +
                             dir.string() + " > " + (tmp.path() / "codegen.out").string() + " 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << Slurp(tmp.path() / "codegen.out");
   }
@@ -221,7 +225,7 @@ TEST_F(RobotModule, CompileErrorNamesTheRobot) {
     const std::string what = e.what();
     EXPECT_NE(what.find("robot 'broken_arm'"), std::string::npos) << what;
     EXPECT_NE(what.find("model.hpp"), std::string::npos) << what;  // the compiler's diagnostic
-    EXPECT_NE(what.find("build.log"), std::string::npos) << what;
+    EXPECT_NE(what.find("-failed.log"), std::string::npos) << what;
   }
   EXPECT_FALSE(fs::exists(d / "module.so"));
 }
