@@ -60,6 +60,8 @@ add_subdirectory(verify)
 add_subdirectory(identify)
 add_subdirectory(deploy)
 add_subdirectory(cli)
+# install() and find_package(rlfj) (docs/library.md).
+include(cmake/rlfjInstall.cmake)
 
 
 if(RLFJ_BUILD_TESTS)
