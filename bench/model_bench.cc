@@ -139,6 +139,42 @@ void RegisterPumaDirect(uint64_t seed) {
   };
   RegisterGenerated("puma560", "direct", Model{mass, h, tau, reg}, puma::kDof, puma::kNumBaseParams, theta, seed);
 
+  // M, V_m q̇ + G and F_d q̇ in one call (shared trigonometry and CSE), against
+  // the same three as separate calls: what a plant right-hand side needs.
+  const auto s = std::make_shared<const States>(puma::kDof, seed);
+  const auto th = std::make_shared<const std::vector<double>>(theta);
+  const double all_flops = Flops("puma560").at("evaluate_all");
+  const double sum_flops = Flops("puma560").at("mass_matrix") + Flops("puma560").at("coriolis_gravity") +
+                           Flops("puma560").at("friction");
+  benchmark::RegisterBenchmark("puma560/direct/evaluate_all", [s, th, all_flops](benchmark::State& st) {
+    std::vector<double> M(36), h(6), f(6);
+    size_t k = 0;
+    for (auto _ : st) {
+      const size_t i = k++;
+      puma::evaluate_all<double>(s->Q(i), s->Qd(i), th->data(), M.data(), h.data(), f.data());
+      benchmark::DoNotOptimize(M.data());
+      benchmark::DoNotOptimize(h.data());
+      benchmark::DoNotOptimize(f.data());
+      benchmark::ClobberMemory();
+    }
+    st.counters["flops"] = all_flops;
+  });
+  benchmark::RegisterBenchmark("puma560/direct/M+h+f_separately", [s, th, sum_flops](benchmark::State& st) {
+    std::vector<double> M(36), h(6), f(6);
+    size_t k = 0;
+    for (auto _ : st) {
+      const size_t i = k++;
+      puma::mass_matrix<double>(s->Q(i), th->data(), M.data());
+      puma::coriolis_gravity<double>(s->Q(i), s->Qd(i), th->data(), h.data());
+      puma::friction<double>(s->Qd(i), th->data(), f.data());
+      benchmark::DoNotOptimize(M.data());
+      benchmark::DoNotOptimize(h.data());
+      benchmark::DoNotOptimize(f.data());
+      benchmark::ClobberMemory();
+    }
+    st.counters["flops"] = sum_flops;
+  });
+
   Model<MassFn, HFn, TauFn, RegressorFn> ptr{&puma::mass_matrix<double>, &puma::coriolis_gravity<double>,
                                              &puma::inverse_dynamics<double>, &puma::regressor<double>};
   // Launder the pointers: the compiler must assume they changed, so it cannot

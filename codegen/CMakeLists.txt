@@ -4,6 +4,7 @@ add_library(rlfj_codegen
   dag.cc
   description.cc
   emitter.cc
+  kinematic_chain.cc
   link_design.cc
   model.cc
   ofb.cc

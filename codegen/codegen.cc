@@ -103,7 +103,10 @@ std::string RenderModel(const PlantDescription& d, SymbolicModel& m, const std::
        {"q", "qd", "qdd", "q3d", "Y_dot"}, cat({&q, &qd, &qdd, &q3}), {{"Y_dot", m.Y_dot}}, {}},
       {"regressor_ddot", "d²Y/dt² along the trajectory (q, ..., q⁗), row-major n×p_b.",
        {"q", "qd", "qdd", "q3d", "q4d", "Y_ddot"}, cat({&q, &qd, &qdd, &q3, &q4}), {{"Y_ddot", m.Y_ddot}}, {}},
-      {"base_parameters", "θ_b from θ (base-parameter map).", {"theta", "theta_b"}, th, {{"theta_b", combos}}, {}}};
+      {"base_parameters", "θ_b from θ (base-parameter map).", {"theta", "theta_b"}, th, {{"theta_b", combos}}, {}},
+      {"evaluate_all",
+       "M(q), V_m q̇ + G and F_d q̇ in one call: one sin/cos per angle and common subexpressions shared by all three.",
+       {"q", "qd", "theta", "M", "h", "f"}, cat({&q, &qd, &th}), {{"M", m.M}, {"h", m.h}, {"f", m.F_d_qd}}, {}}};
   if (m.V_m_printed)
     fns.push_back({"printed_coriolis_matrix",
                    "V_m as printed in the source of the description; for comparison only, never used by the model.",
@@ -156,6 +159,13 @@ std::string RenderModel(const PlantDescription& d, SymbolicModel& m, const std::
   meta["actuators"] = {{"J", d.actuators.J}, {"B", d.actuators.B}, {"K_m", d.actuators.K_m},
                        {"J_bar", d.actuators.J_bar}, {"K_m_bar", d.actuators.K_m_bar}};
   meta["model_functions"] = functions;
+  // Which formulation of each output was emitted, and the flops of every candidate.
+  meta["formulations"] = Json::array();
+  for (const Formulation& f : m.formulations) {
+    Json candidates = Json::array();
+    for (size_t k = 0; k < f.names.size(); ++k) candidates.push_back({{"name", f.names[k]}, {"flops", f.flops[k]}});
+    meta["formulations"].push_back({{"output", f.output}, {"kept", f.names[f.kept]}, {"candidates", candidates}});
+  }
   return h.str();
 }
 

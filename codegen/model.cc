@@ -5,10 +5,13 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cmath>
+#include <map>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "codegen/emitter.h"
+#include "codegen/kinematic_chain.h"
 #include "core/input_error.h"
 #include "codegen/uniform.h"
 
@@ -16,8 +19,6 @@ namespace rlfj {
 namespace {
 
 using GiNaC::ex;
-using Vec3 = std::array<ex, 3>;
-
 // ---------------------------------------------------------------- RNE ----
 
 struct RneInputs {
@@ -25,13 +26,20 @@ struct RneInputs {
   Vec3 gravity;
 };
 
+// Newton–Euler over a KinematicChain (codegen/kinematic_chain.h), every
+// vector component a named DAG node. Constant transforms enter with their
+// exact entries, so zero components and unit factors vanish before any node
+// is made (the "customised" Newton–Euler of SYMORO: no work on exact zeros).
 class SerialChainBuilder {
  public:
-  SerialChainBuilder(const PlantDescription& d, SymbolicModel& m) : d_(d), m_(m) {
+  SerialChainBuilder(const KinematicChain& chain, SymbolicModel& m) : chain_(chain), m_(m) {
     for (int i = 0; i < m.n; ++i) {
-      const ex angle = m.q[i] + d.dh[i].theta_offset;
-      c_.push_back(m.dag.Add(GiNaC::cos(angle)));
-      s_.push_back(m.dag.Add(GiNaC::sin(angle)));
+      const ChainJoint& j = chain.joints[i];
+      const ex angle = m.q[i] + j.offset;
+      const ex c = m.dag.Add(GiNaC::cos(angle)), s = m.dag.Add(GiNaC::sin(angle));
+      R_.push_back(Multiply(Multiply(j.A.R, AxisRotation(j.axis, c, s)), j.C.R));
+      axis_.push_back(MultiplyTransposed(j.C.R, j.axis));
+      d_.push_back(MultiplyTransposed(j.C.R, j.C.p));
     }
   }
 
@@ -42,93 +50,181 @@ class SerialChainBuilder {
   static Vec3 Plus(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
   static Vec3 Scale(const ex& k, const Vec3& a) { return {k * a[0], k * a[1], k * a[2]}; }
 
-  // Rotation of frame i in frame i-1, R[r][c].
-  std::array<Vec3, 3> Rotation(int i) const {
-    const ex ca = GiNaC::cos(d_.dh[i].alpha), sa = GiNaC::sin(d_.dh[i].alpha);
-    const ex c = c_[i], s = s_[i];
-    if (d_.convention == DhConvention::kStandard)  // Rz(θ) Rx(α)
-      return {Vec3{c, -s * ca, s * sa}, Vec3{s, c * ca, -c * sa}, Vec3{ex(0), sa, ca}};
-    return {Vec3{c, -s, ex(0)}, Vec3{s * ca, c * ca, -sa}, Vec3{s * sa, c * sa, ca}};  // Rx(α) Rz(θ)
-  }
-  static Vec3 Mul(const std::array<Vec3, 3>& R, const Vec3& v) {
-    return {R[0][0] * v[0] + R[0][1] * v[1] + R[0][2] * v[2], R[1][0] * v[0] + R[1][1] * v[1] + R[1][2] * v[2],
-            R[2][0] * v[0] + R[2][1] * v[1] + R[2][2] * v[2]};
-  }
-  static Vec3 MulT(const std::array<Vec3, 3>& R, const Vec3& v) {
-    return {R[0][0] * v[0] + R[1][0] * v[1] + R[2][0] * v[2], R[0][1] * v[0] + R[1][1] * v[1] + R[2][1] * v[2],
-            R[0][2] * v[0] + R[1][2] * v[1] + R[2][2] * v[2]};
-  }
-
-  // Link-frame origin offset: standard DH, O_i − O_{i−1} in frame i;
-  // modified DH, O_i − O_{i−1} in frame i−1.
-  Vec3 Offset(int i) const {
-    const DhRow& r = d_.dh[i];
-    if (d_.convention == DhConvention::kStandard)
-      return {r.a, r.d * GiNaC::sin(r.alpha), r.d * GiNaC::cos(r.alpha)};
-    return {r.a, -r.d * GiNaC::sin(r.alpha), r.d * GiNaC::cos(r.alpha)};
-  }
-
-  // Recursive Newton–Euler with inertial parameters about each frame origin,
-  // every vector component a named DAG node. Returns joint torques.
-  std::vector<ex> Rne(const RneInputs& in) {
+  // Recursive Newton–Euler with inertial parameters about each link-frame
+  // origin O_i. Frame i's rotation in frame i−1 is R_i = R_A Rot R_C; the
+  // joint axis in frame i is a_i = R_Cᵀ axis; O_J, the origin of the frame
+  // after A (on the joint axis), is at p_A from O_{i−1} (frame i−1) and at
+  // d_i = R_Cᵀ p_C from O_i (frame i). Returns joint torques.
+  struct Motion {
+    std::vector<Vec3> w, dw, dv;  // ω_i, ω̇_i, v̇ of O_i (gravity included), frame i
+  };
+  Motion Forward(const RneInputs& in) {
     const int n = m_.n;
-    const Vec3 z{ex(0), ex(0), ex(1)};
-    std::vector<std::array<Vec3, 3>> R(n);
-    std::vector<Vec3> w(n), dw(n), dv(n);
-    Vec3 w_prev{ex(0), ex(0), ex(0)}, dw_prev = w_prev, dv_prev = Scale(-1, in.gravity);
+    Motion mo;
+    std::vector<Vec3>&w = mo.w, &dw = mo.dw, &dv = mo.dv;
+    w.resize(n);
+    dw.resize(n);
+    dv.resize(n);
+    const Vec3 zero{ex(0), ex(0), ex(0)};
+    Vec3 w_prev = zero, dw_prev = zero, dv_prev = Scale(-1, in.gravity);
     for (int i = 0; i < n; ++i) {
-      R[i] = Rotation(i);
-      const Vec3 p = Offset(i);
-      if (d_.convention == DhConvention::kStandard) {
-        w[i] = Node(MulT(R[i], Plus(w_prev, Scale(in.qd[i], z))));
-        dw[i] = Node(MulT(R[i], Plus(Plus(dw_prev, Scale(in.qdd[i], z)), Scale(in.qd[i], Cross(w_prev, z)))));
-        dv[i] = Node(Plus(Plus(Cross(dw[i], p), Cross(w[i], Cross(w[i], p))), MulT(R[i], dv_prev)));
-      } else {
-        const Vec3 wr = Node(MulT(R[i], w_prev));
-        w[i] = Node(Plus(wr, Scale(in.qd[i], z)));
-        dw[i] = Node(Plus(Plus(MulT(R[i], dw_prev), Scale(in.qd[i], Cross(wr, z))), Scale(in.qdd[i], z)));
-        dv[i] = Node(MulT(R[i], Plus(Plus(Cross(dw_prev, p), Cross(w_prev, Cross(w_prev, p))), dv_prev)));
-      }
+      const Mat3& R = R_[i];
+      const Vec3& a = axis_[i];
+      const Vec3& pA = chain_.joints[i].A.p;
+      const Vec3 wr = Node(MultiplyTransposed(R, w_prev));
+      w[i] = Node(Plus(wr, Scale(in.qd[i], a)));
+      dw[i] = Node(Plus(Plus(MultiplyTransposed(R, dw_prev), Scale(in.qd[i], Cross(wr, a))), Scale(in.qdd[i], a)));
+      const Vec3 aJ = Plus(Plus(Cross(dw_prev, pA), Cross(w_prev, Cross(w_prev, pA))), dv_prev);  // O_J, frame i−1
+      dv[i] = Node(Plus(MultiplyTransposed(R, aJ), Plus(Cross(dw[i], d_[i]), Cross(w[i], Cross(w[i], d_[i])))));
       w_prev = w[i];
       dw_prev = dw[i];
       dv_prev = dv[i];
     }
+    return mo;
+  }
+
+  // Link i's inertial wrench about O_i in frame i: F = m v̇ + ω̇ × h + ω × (ω × h),
+  // N = I ω̇ + ω × (I ω) + h × v̇, with (I, h, m) = θ of link i (linear in them).
+  void Wrench(const Motion& mo, int i, Vec3& F, Vec3& N) const {
+    const GiNaC::symbol* t = &m_.theta[10 * i];  // xx xy xz yy yz zz mx my mz m
+    const Mat3 I{Vec3{t[0], t[1], t[2]}, Vec3{t[1], t[3], t[4]}, Vec3{t[2], t[4], t[5]}};
+    const Vec3 hvec{t[6], t[7], t[8]};
+    const Vec3 &w = mo.w[i], &dw = mo.dw[i], &dv = mo.dv[i];
+    F = Plus(Plus(Scale(t[9], dv), Cross(dw, hvec)), Cross(w, Cross(w, hvec)));
+    N = Plus(Plus(Multiply(I, dw), Cross(w, Multiply(I, w))), Cross(hvec, dv));
+  }
+
+  // The regressor link by link: τ_i = Σ_{j ≥ i} (a_i · N_j + l_ij · F_j),
+  // where (a_i, l_ij) is joint i's unit screw in frame j at O_j (l = a × r,
+  // r from a point of axis i to O_j), propagated outwards frame by frame;
+  // each column of link j is then the screw dotted with ∂(F_j, N_j)/∂θ, so
+  // no wrench is carried back through the chain per parameter. Friction
+  // columns last. Row-major n × p.
+  std::vector<ex> LinkRegressor(const RneInputs& in) {
+    const int n = m_.n;
+    const size_t p = m_.theta.size();
+    const Motion mo = Forward(in);
+    std::vector<ex> Y(n * p, ex(0));
+    std::vector<Vec3> a(n), l(n);  // screws of joints 0..j in frame j
+    for (int j = 0; j < n; ++j) {
+      const Vec3 step = Plus(MultiplyTransposed(R_[j], chain_.joints[j].A.p), d_[j]);  // O_j − O_{j−1}, frame j
+      for (int i = 0; i < j; ++i) {
+        a[i] = Node(MultiplyTransposed(R_[j], a[i]));
+        l[i] = Node(Plus(MultiplyTransposed(R_[j], l[i]), Cross(a[i], step)));
+      }
+      a[j] = axis_[j];
+      l[j] = Cross(axis_[j], d_[j]);
+      Vec3 F, N;
+      Wrench(mo, j, F, N);
+      for (int k = 0; k < 10; ++k) {
+        const GiNaC::symbol& th = m_.theta[10 * j + k];
+        Vec3 dF, dN;
+        for (int c = 0; c < 3; ++c) {
+          dF[c] = m_.dag.Add(F[c].diff(th));
+          dN[c] = m_.dag.Add(N[c].diff(th));
+        }
+        for (int i = 0; i <= j; ++i) {
+          ex y = 0;
+          for (int c = 0; c < 3; ++c) y += a[i][c] * dN[c] + l[i][c] * dF[c];
+          Y[i * p + 10 * j + k] = m_.dag.Add(y);
+        }
+      }
+    }
+    for (int i = 0; i < n; ++i) Y[i * p + 10 * n + i] = in.qd[i];
+    return Y;
+  }
+
+  // M(q) by composite rigid bodies: (m, h, I) of links i..n−1 about O_i in
+  // frame i, built inwards with the parallel-axis theorem; column j is the
+  // momentum of composite j moving with unit q̇_j, carried inwards like a
+  // Newton–Euler wrench and projected on each joint axis. Row-major n × n.
+  std::vector<ex> CompositeRigidBody() {
+    const int n = m_.n;
+    std::vector<ex> mc(n);
+    std::vector<Vec3> hc(n);
+    std::vector<Mat3> Ic(n);
+    for (int i = n - 1; i >= 0; --i) {
+      const GiNaC::symbol* t = &m_.theta[10 * i];
+      mc[i] = t[9];
+      hc[i] = Vec3{t[6], t[7], t[8]};
+      Ic[i] = Mat3{Vec3{t[0], t[1], t[2]}, Vec3{t[1], t[3], t[4]}, Vec3{t[2], t[4], t[5]}};
+      if (i + 1 == n) continue;
+      const Mat3& R = R_[i + 1];
+      const Vec3 r = Node(Plus(chain_.joints[i + 1].A.p, Multiply(R, d_[i + 1])));  // O_{i+1} − O_i, frame i
+      const Vec3 h = Node(Multiply(R, hc[i + 1]));
+      Mat3 RI;  // R I Rᵀ
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) RI[a][b] = R[a][0] * Ic[i + 1][0][b] + R[a][1] * Ic[i + 1][1][b] + R[a][2] * Ic[i + 1][2][b];
+      const ex& m = mc[i + 1];
+      const ex rh = m_.dag.Add(r[0] * h[0] + r[1] * h[1] + r[2] * h[2]);
+      const ex rr = m_.dag.Add(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+      mc[i] = m_.dag.Add(mc[i] + m);
+      for (int a = 0; a < 3; ++a) hc[i][a] = m_.dag.Add(hc[i][a] + h[a] + m * r[a]);
+      for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+          // I about O_i: R I Rᵀ + 2 (r·h) 1 − h rᵀ − r hᵀ + m (|r|² 1 − r rᵀ).
+          const ex rot = m_.dag.Add(RI[a][0] * R[b][0] + RI[a][1] * R[b][1] + RI[a][2] * R[b][2]);
+          const ex shift = (a == b ? 2 * rh + m * rr : ex(0)) - h[a] * r[b] - r[a] * h[b] - m * r[a] * r[b];
+          Ic[i][a][b] = Ic[i][b][a] = m_.dag.Add(Ic[i][a][b] + rot + shift);
+        }
+    }
+    std::vector<ex> M(n * n, ex(0));
+    for (int j = 0; j < n; ++j) {
+      const Vec3& a = axis_[j];
+      const Vec3 v = Cross(a, d_[j]);  // velocity of O_j for unit q̇_j
+      Vec3 f = Node(Plus(Scale(mc[j], v), Cross(a, hc[j])));
+      Vec3 nO = Node(Plus(Multiply(Ic[j], a), Cross(hc[j], v)));
+      for (int k = j; k >= 0; --k) {
+        const Vec3 mJ = Node(Plus(nO, Cross(d_[k], f)));  // about O_J of joint k, frame k
+        const Vec3& ak = axis_[k];
+        M[k * n + j] = M[j * n + k] = m_.dag.Add(ak[0] * mJ[0] + ak[1] * mJ[1] + ak[2] * mJ[2]);
+        if (k == 0) break;
+        const Vec3 Rf = Node(Multiply(R_[k], f));
+        nO = Node(Plus(Multiply(R_[k], mJ), Cross(chain_.joints[k].A.p, Rf)));
+        f = Rf;
+      }
+    }
+    return M;
+  }
+
+  std::vector<ex> Rne(const RneInputs& in) {
+    const int n = m_.n;
+    const Motion motion = Forward(in);
+    const std::vector<Vec3>&w = motion.w, &dw = motion.dw, &dv = motion.dv;
+    const Vec3 zero{ex(0), ex(0), ex(0)};
     std::vector<ex> tau(n);
-    Vec3 f_next{ex(0), ex(0), ex(0)}, n_next = f_next;
+    Vec3 f_next = zero, m_next = zero;
     for (int i = n - 1; i >= 0; --i) {
       const GiNaC::symbol* t = &m_.theta[10 * i];  // xx xy xz yy yz zz mx my mz m
-      const std::array<Vec3, 3> I{Vec3{t[0], t[1], t[2]}, Vec3{t[1], t[3], t[4]}, Vec3{t[2], t[4], t[5]}};
+      const Mat3 I{Vec3{t[0], t[1], t[2]}, Vec3{t[1], t[3], t[4]}, Vec3{t[2], t[4], t[5]}};
       const Vec3 hvec{t[6], t[7], t[8]};
       const ex& mass = t[9];
       const Vec3 F = Node(Plus(Plus(Scale(mass, dv[i]), Cross(dw[i], hvec)), Cross(w[i], Cross(w[i], hvec))));
-      const Vec3 Iw = Node(Mul(I, w[i]));
-      const Vec3 N = Node(Plus(Plus(Mul(I, dw[i]), Cross(w[i], Iw)), Cross(hvec, dv[i])));
-      Vec3 f, nm;
+      const Vec3 Iw = Node(Multiply(I, w[i]));
+      const Vec3 N = Node(Plus(Plus(Multiply(I, dw[i]), Cross(w[i], Iw)), Cross(hvec, dv[i])));
+      Vec3 f, mo;  // force on link i from link i−1; its moment about O_J (frame i)
       if (i + 1 < n) {
-        const Vec3 Rf = Node(Mul(R[i + 1], f_next)), Rn = Mul(R[i + 1], n_next);
+        const Vec3 Rf = Node(Multiply(R_[i + 1], f_next));
         f = Node(Plus(F, Rf));
-        if (d_.convention == DhConvention::kStandard)
-          nm = Node(Plus(Plus(N, Rn), Cross(Offset(i), f)));
-        else
-          nm = Node(Plus(Plus(N, Rn), Cross(Offset(i + 1), Rf)));
+        mo = Node(Plus(Plus(Plus(N, Multiply(R_[i + 1], m_next)), Cross(chain_.joints[i + 1].A.p, Rf)),
+                       Cross(d_[i], f)));
       } else {
         f = F;
-        nm = d_.convention == DhConvention::kStandard ? Node(Plus(N, Cross(Offset(i), f))) : N;
+        mo = Node(Plus(N, Cross(d_[i], f)));
       }
-      // Joint axis z_{i−1} in frame i (standard) or z_i (modified).
-      tau[i] = d_.convention == DhConvention::kStandard
-                   ? m_.dag.Add(R[i][2][0] * nm[0] + R[i][2][1] * nm[1] + R[i][2][2] * nm[2])
-                   : nm[2];
+      const Vec3& a = axis_[i];
+      tau[i] = m_.dag.Add(a[0] * mo[0] + a[1] * mo[1] + a[2] * mo[2]);
       f_next = f;
-      n_next = nm;
+      m_next = mo;
     }
     return tau;
   }
 
  private:
-  const PlantDescription& d_;
+  const KinematicChain& chain_;
   SymbolicModel& m_;
-  std::vector<ex> c_, s_;
+  std::vector<Mat3> R_;
+  std::vector<Vec3> axis_, d_;
 };
 
 // ------------------------------------------------------------ helpers ----
@@ -154,6 +250,33 @@ void RequireLinear(const SourcedExpr& e, const std::vector<GiNaC::symbol>& theta
 }
 
 std::vector<ex> Sym(const std::vector<GiNaC::symbol>& s) { return std::vector<ex>(s.begin(), s.end()); }
+
+// Flops of `values` emitted as one function, after the emitter's CSE: the
+// measure by which a formulation is chosen.
+size_t EmittedFlops(const SymbolicModel& m, const std::vector<ex>& values) {
+  EmitFunction f{"candidate", "", {"out"}, {}, {{"out", values}}, {}};
+  for (const auto* v : {&m.q, &m.qd, &m.qdd, &m.q3, &m.q4, &m.theta})
+    for (const auto& s : *v) f.inputs.emplace_back(s, s.get_name());
+  EmitStats st;
+  EmitCpp(m.dag, f, &st);
+  return st.flops;
+}
+
+// Records the candidates for `output` and returns the one with the fewest
+// emitted flops (the first on a tie, so the choice is deterministic).
+const std::vector<ex>& Choose(SymbolicModel& m, const std::string& output,
+                              std::vector<std::pair<std::string, std::vector<ex>>> candidates) {
+  Formulation f;
+  f.output = output;
+  for (auto& [name, values] : candidates) {
+    f.names.push_back(name);
+    f.flops.push_back(EmittedFlops(m, values));
+    f.values.push_back(std::move(values));
+    if (f.flops.back() < f.flops[f.kept]) f.kept = f.flops.size() - 1;
+  }
+  m.formulations.push_back(std::move(f));
+  return m.formulations.back().values[m.formulations.back().kept];
+}
 
 void BuildExplicit(const PlantDescription& d, SymbolicModel& m) {
   const int n = m.n;
@@ -329,6 +452,14 @@ std::string BaseParameters::Name(size_t k, const std::vector<std::string>& param
 }
 
 SymbolicModel BuildModel(const PlantDescription& d) {
+  return BuildModel(d, d.form == PlantDescription::Form::kSerialChain ? ChainFromDh(d.convention, d.dh)
+                                                                      : KinematicChain{});
+}
+
+SymbolicModel BuildModel(const PlantDescription& d, const KinematicChain& chain) {
+  if (d.form == PlantDescription::Form::kSerialChain && chain.joints.size() != d.joint_names.size())
+    throw std::invalid_argument("BuildModel: the kinematic chain has " + std::to_string(chain.joints.size()) +
+                                " joints, the description " + std::to_string(d.joint_names.size()) + " links");
   SymbolicModel m;
   m.n = d.dof();
   m.q = d.q;
@@ -341,6 +472,16 @@ SymbolicModel BuildModel(const PlantDescription& d) {
   }
   const int n = m.n;
   const std::vector<ex> zeros(n, ex(0));
+  std::vector<ex> b_rne_full;   // serial chain: Newton–Euler with (q̇, q̈, g)
+  std::vector<ex> Y_link_full;  // serial chain: the regressor link by link
+  // Serial chain: outputs rewritten in base parameters (θ_S → θ_b, the rest → 0).
+  GiNaC::exmap grouped;
+  std::map<size_t, ex> grouped_memo;
+  auto in_base = [&m, &grouped, &grouped_memo](const std::vector<ex>& v) {
+    std::vector<ex> out;
+    for (const ex& e : v) out.push_back(m.dag.Add(m.dag.Substitute(e, grouped, grouped_memo)));
+    return out;
+  };
   if (d.form == PlantDescription::Form::kExplicit) {
     BuildExplicit(d, m);
     BuildCoriolis(m);
@@ -350,38 +491,84 @@ SymbolicModel BuildModel(const PlantDescription& d) {
       m.h.push_back(m.dag.Add(v));
     }
   } else {
-    SerialChainBuilder b(d, m);
+    SerialChainBuilder b(chain, m);
     const Vec3 g{d.gravity[0], d.gravity[1], d.gravity[2]}, g0{ex(0), ex(0), ex(0)};
-    // M columns from the acceleration-only pass; h and G from passes with q̈ = 0.
+    for (int i = 0; i < n; ++i) m.F_d_qd.push_back(m.dag.Add(m.theta[10 * n + i] * m.qd[i]));
+    // Base parameters first, from the link-by-link regressor (Y_full = ∂τ/∂θ is
+    // the same for every formulation of τ; this DAG is the cheapest to evaluate).
+    Y_link_full = b.LinkRegressor({Sym(m.qd), Sym(m.qdd), g});
+    m.Y_full = Y_link_full;
+    m.base = ComputeBase(m);
+    // Grouping before emission: τ(θ) = Y_S θ_b = τ(θ') with θ'_S = θ_b and the
+    // other parameters 0, for every q, q̇, q̈; so each θ-linear output has a
+    // candidate that computes θ_b once and does no work on grouped parameters.
+    for (const auto& t : m.theta) grouped[t] = 0;
+    for (size_t k = 0; k < m.base.independent.size(); ++k)
+      grouped[m.theta[m.base.independent[k]]] = m.dag.Add(m.base.Combination(k, m.theta));
+    // M_ij = ∂τ_i/∂q̈_j of the acceleration-only pass, for i ≥ j; the upper
+    // triangle is the same node (Property 1 holds by construction).
     const std::vector<ex> tau_a = b.Rne({zeros, Sym(m.qdd), g0});
-    // M_ij = ∂τ_i/∂q̈_j for i ≥ j; the upper triangle is the same node
-    // (Property 1 holds by construction).
-    m.M.assign(n * n, ex(0));
+    std::vector<ex> M_ne(n * n, ex(0));
     for (int j = 0; j < n; ++j) {
       Dag::Direction dir({{m.qdd[j], 1}});
-      for (int i = j; i < n; ++i) m.M[i * n + j] = m.M[j * n + i] = m.dag.Derivative(tau_a[i], dir);
+      for (int i = j; i < n; ++i) M_ne[i * n + j] = M_ne[j * n + i] = m.dag.Derivative(tau_a[i], dir);
     }
-    m.h = b.Rne({Sym(m.qd), zeros, g});
-    m.G = b.Rne({zeros, zeros, g});
-    for (int i = 0; i < n; ++i) m.F_d_qd.push_back(m.dag.Add(m.theta[10 * n + i] * m.qd[i]));
+    const std::vector<ex> M_crb = b.CompositeRigidBody();
+    m.M = Choose(m, "mass_matrix",
+                 {{"∂/∂q̈ newton_euler", M_ne},
+                  {"composite_rigid_body", M_crb},
+                  {"∂/∂q̈ newton_euler, base parameters", in_base(M_ne)},
+                  {"composite_rigid_body, base parameters", in_base(M_crb)}});
+    const std::vector<ex> h_ne = b.Rne({Sym(m.qd), zeros, g}), G_ne = b.Rne({zeros, zeros, g});
+    m.h = Choose(m, "coriolis_gravity", {{"newton_euler", h_ne}, {"newton_euler, base parameters", in_base(h_ne)}});
+    m.G = Choose(m, "gravity", {{"newton_euler", G_ne}, {"newton_euler, base parameters", in_base(G_ne)}});
+    b_rne_full = b.Rne({Sym(m.qd), Sym(m.qdd), g});
     BuildCoriolis(m);
   }
+  std::vector<ex> tau_composed;
   for (int i = 0; i < n; ++i) {
     ex t = m.h[i] + m.F_d_qd[i];
     for (int j = 0; j < n; ++j) t += m.M[i * n + j] * m.qdd[j];
-    m.tau.push_back(m.dag.Add(t));
+    tau_composed.push_back(m.dag.Add(t));
   }
   CheckPositiveDefinite(d, m);
   const size_t p = m.theta.size();
-  std::vector<Dag::Direction> dirs;
-  for (size_t j = 0; j < p; ++j) dirs.emplace_back(GiNaC::exmap{{m.theta[j], 1}});
-  m.Y_full.resize(n * p);
-  for (int i = 0; i < n; ++i)
-    for (size_t j = 0; j < p; ++j) m.Y_full[i * p + j] = m.dag.Derivative(m.tau[i], dirs[j]);
-  m.base = ComputeBase(m);
-  const size_t pb = m.base.independent.size();
-  for (int i = 0; i < n; ++i)
-    for (size_t k = 0; k < pb; ++k) m.Y.push_back(m.Y_full[i * p + m.base.independent[k]]);
+  // Y_full = ∂τ/∂θ of one formulation of τ (the regressor is linear in θ, so
+  // every formulation gives the same Y_full; each gives its own DAG).
+  auto regressor_of = [&](const std::vector<ex>& tau) {
+    std::vector<Dag::Direction> dirs;
+    for (size_t j = 0; j < p; ++j) dirs.emplace_back(GiNaC::exmap{{m.theta[j], 1}});
+    std::vector<ex> Y(n * p);
+    for (int i = 0; i < n; ++i)
+      for (size_t j = 0; j < p; ++j) Y[i * p + j] = m.dag.Derivative(tau[i], dirs[j]);
+    return Y;
+  };
+  auto base_columns = [&](const std::vector<ex>& Y_full) {
+    std::vector<ex> Y;
+    for (int i = 0; i < n; ++i)
+      for (size_t k = 0; k < m.base.independent.size(); ++k) Y.push_back(Y_full[i * p + m.base.independent[k]]);
+    return Y;
+  };
+  if (d.form == PlantDescription::Form::kExplicit) {
+    m.tau = tau_composed;
+    m.Y_full = regressor_of(m.tau);
+    m.base = ComputeBase(m);
+    m.Y = base_columns(m.Y_full);
+  } else {
+    // Customised Newton–Euler in one pass with (q̇, q̈, g), against the sum of
+    // the M and h passes.
+    const std::vector<ex> ne = b_rne_full;
+    std::vector<ex> tau_ne;
+    for (int i = 0; i < n; ++i) tau_ne.push_back(m.dag.Add(ne[i] + m.F_d_qd[i]));
+    const std::vector<ex> Y_ne = regressor_of(tau_ne);
+    m.tau = Choose(m, "inverse_dynamics",
+                   {{"M q̈ + (V_m q̇ + G) + F_d q̇", tau_composed},
+                    {"newton_euler", tau_ne},
+                    {"newton_euler, base parameters", in_base(tau_ne)}});
+    m.Y = Choose(m, "regressor",
+                 {{"∂/∂θ newton_euler", base_columns(Y_ne)},
+                  {"link by link (joint screws in link frames)", base_columns(Y_link_full)}});
+  }
   GiNaC::exmap seeds1, seeds2;
   for (int i = 0; i < n; ++i) {
     seeds1[m.q[i]] = m.qd[i];

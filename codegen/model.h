@@ -9,6 +9,7 @@
 
 #include "codegen/dag.h"
 #include "codegen/description.h"
+#include "codegen/kinematic_chain.h"
 
 namespace rlfj {
 
@@ -25,6 +26,18 @@ struct BaseParameters {
   GiNaC::ex Combination(size_t k, const std::vector<GiNaC::symbol>& theta) const;
   // e.g. "zz1 + 0.18645124*m2", in the order of `terms`.
   std::string Name(size_t k, const std::vector<std::string>& param_names) const;
+};
+
+// One model output derived by alternative formulations (e.g. M by
+// differentiating Newton–Euler or by composite rigid bodies). The generator
+// emits each candidate, counts its flops after CSE and keeps the smallest;
+// the candidates stay in the record so that tests can check they agree.
+struct Formulation {
+  std::string output;                          // e.g. "inverse_dynamics"
+  std::vector<std::string> names;              // one per candidate
+  std::vector<std::vector<GiNaC::ex>> values;  // one per candidate
+  std::vector<size_t> flops;                   // emitted flops, one per candidate
+  size_t kept = 0;                             // index of the candidate in use
 };
 
 // The symbolic link dynamics of a description (eq. 1, link side):
@@ -49,6 +62,7 @@ struct SymbolicModel {
   std::vector<GiNaC::ex> Y_dot;     // d/dt Y along (q̇, q̈, q⃛)
   std::vector<GiNaC::ex> Y_ddot;    // d²/dt² Y along (q̇, ..., q⁗)
   std::optional<std::vector<GiNaC::ex>> V_m_printed;  // for comparison only
+  std::vector<Formulation> formulations;              // how M, tau, Y, ... were chosen
 
   size_t num_params() const { return theta.size(); }
   size_t num_base_params() const { return base.independent.size(); }
@@ -58,6 +72,11 @@ struct SymbolicModel {
 // file and key) when the link dynamics are not linear in θ, M depends on
 // anything but q and θ, or M is not positive definite at sampled q.
 SymbolicModel BuildModel(const PlantDescription& desc);
+
+// The same for a serial chain whose kinematics come from `chain` (one joint
+// per link of `desc`) instead of the description's DH table; θ, gravity and
+// friction still come from `desc`. This is the seam a URDF reader fills.
+SymbolicModel BuildModel(const PlantDescription& desc, const KinematicChain& chain);
 
 }  // namespace rlfj
 

@@ -50,3 +50,7 @@ rlfj_add_test(adaptive_estimates_test SOURCES adaptive_estimates_test.cc LIBS rl
 rlfj_add_test(reference_values_test SOURCES reference_values_test.cc LIBS rlfj_identify)
 rlfj_add_test(report_test SOURCES report_test.cc LIBS rlfj_identify)
 rlfj_add_test(identify_command_test SOURCES identify_command_test.cc LIBS rlfj_identify)
+
+# Generated-code speed (issue 14): the kinematic seam and the choice among formulations.
+rlfj_add_test(kinematic_chain_test SOURCES kinematic_chain_test.cc LIBS rlfj_codegen Eigen3::Eigen)
+rlfj_add_test(formulation_test SOURCES formulation_test.cc LIBS rlfj_codegen nlohmann_json::nlohmann_json)

@@ -207,6 +207,27 @@ RLFJ_GENERATED_NOINLINE void base_parameters(const Scalar* theta, Scalar* theta_
   theta_b[4] = theta[4];
 }
 
+// M(q), V_m q̇ + G and F_d q̇ in one call: one sin/cos per angle and common subexpressions shared by all three.
+template <typename Scalar>
+RLFJ_GENERATED_NOINLINE void evaluate_all(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* M, Scalar* h, Scalar* f) {
+  using std::cos;
+  using std::sin;
+  (void)q;
+  (void)qd;
+  (void)theta;
+  const Scalar t0 = theta[2]*cos(q[1]);
+  M[0] = theta[0] + 2.0*t0;
+  const Scalar t1 = theta[1] + t0;
+  M[1] = t1;
+  M[2] = t1;
+  M[3] = theta[1];
+  const Scalar t2 = sin(q[1]);
+  h[0] = -((qd[1]*((qd[0]*theta[2]*t2) + (qd[1]*theta[2]*t2))) + (qd[0]*qd[1]*theta[2]*t2));
+  h[1] = qd[0]*qd[0]*theta[2]*t2;
+  f[0] = qd[0]*theta[3];
+  f[1] = qd[1]*theta[4];
+}
+
 // V_m as printed in the source of the description; for comparison only, never used by the model.
 template <typename Scalar>
 RLFJ_GENERATED_NOINLINE void printed_coriolis_matrix(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* V_m) {

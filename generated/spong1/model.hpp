@@ -131,6 +131,18 @@ RLFJ_GENERATED_NOINLINE void base_parameters(const Scalar* theta, Scalar* theta_
   theta_b[2] = theta[2];
 }
 
+// M(q), V_m q̇ + G and F_d q̇ in one call: one sin/cos per angle and common subexpressions shared by all three.
+template <typename Scalar>
+RLFJ_GENERATED_NOINLINE void evaluate_all(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* M, Scalar* h, Scalar* f) {
+  using std::sin;
+  (void)q;
+  (void)qd;
+  (void)theta;
+  M[0] = theta[0];
+  h[0] = theta[1]*sin(q[0]);
+  f[0] = qd[0]*theta[2];
+}
+
 // The printed V_m of the description, or nullptr when it has none.
 template <typename Scalar>
 inline constexpr void (*kPrintedCoriolisMatrix)(const Scalar*, const Scalar*, const Scalar*, Scalar*) = nullptr;

@@ -1,0 +1,78 @@
+// Alternative formulations of the same model output (codegen/model.h,
+// Formulation): every candidate gives the same values (30-digit evaluation of
+// each DAG at random states), the generator keeps the one with the fewest
+// emitted flops, and meta.json records that choice.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "codegen/description.h"
+#include "codegen/model.h"
+#include "codegen/uniform.h"
+
+namespace rlfj {
+namespace {
+
+using GiNaC::ex;
+
+class Formulations : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Formulations, CandidatesAgreeAndTheSmallestIsKept) {
+  const std::string robot = GetParam();
+  const PlantDescription d = LoadDescription(std::string(RLFJ_SOURCE_DIR) + "/robots/" + robot + ".yaml");
+  SymbolicModel m = BuildModel(d);
+  ASSERT_FALSE(m.formulations.empty());
+  GiNaC::Digits = 30;
+  Uniform rnd(31);
+  for (const Formulation& f : m.formulations) {
+    ASSERT_GE(f.names.size(), 2u) << f.output;
+    EXPECT_EQ(f.flops[f.kept], *std::min_element(f.flops.begin(), f.flops.end())) << f.output;
+    for (int point = 0; point < 10; ++point) {
+      GiNaC::exmap v;
+      for (int i = 0; i < m.n; ++i) {
+        v[m.q[i]] = GiNaC::numeric(rnd(-3, 3));
+        v[m.qd[i]] = GiNaC::numeric(rnd(-2, 2));
+        v[m.qdd[i]] = GiNaC::numeric(rnd(-2, 2));
+      }
+      for (size_t j = 0; j < m.theta.size(); ++j) v[m.theta[j]] = GiNaC::numeric(rnd(-1, 1));
+      std::map<size_t, ex> cache;
+      std::vector<std::vector<double>> values(f.names.size());
+      double scale = 0;
+      for (size_t c = 0; c < f.names.size(); ++c)
+        for (const ex& e : f.values[c]) {
+          values[c].push_back(GiNaC::ex_to<GiNaC::numeric>(m.dag.Evaluate(e, v, cache)).to_double());
+          scale = std::max(scale, std::abs(values[c].back()));
+        }
+      for (size_t c = 1; c < f.names.size(); ++c) {
+        ASSERT_EQ(values[c].size(), values[0].size());
+        for (size_t k = 0; k < values[0].size(); ++k)
+          EXPECT_LE(std::abs(values[c][k] - values[0][k]), 1e-20 * scale)
+              << robot << " " << f.output << ": " << f.names[c] << " vs " << f.names[0] << " at entry " << k;
+      }
+    }
+  }
+  GiNaC::Digits = 17;
+  // meta.json says which candidate generated/<robot>/ was emitted from.
+  std::ifstream in(std::string(RLFJ_SOURCE_DIR) + "/generated/" + robot + "/meta.json");
+  const nlohmann::json meta = nlohmann::json::parse(in);
+  ASSERT_EQ(meta.at("formulations").size(), m.formulations.size());
+  for (size_t k = 0; k < m.formulations.size(); ++k) {
+    const Formulation& f = m.formulations[k];
+    const nlohmann::json& j = meta.at("formulations")[k];
+    EXPECT_EQ(j.at("output"), f.output);
+    EXPECT_EQ(j.at("kept"), f.names[f.kept]);
+    for (size_t c = 0; c < f.names.size(); ++c) EXPECT_EQ(j.at("candidates")[c].at("flops"), f.flops[c]);
+    std::printf("%s %s: kept %s (%zu flops)\n", robot.c_str(), f.output.c_str(), f.names[f.kept].c_str(),
+                f.flops[f.kept]);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SerialChains, Formulations, ::testing::Values("puma560", "planar3"),
+                         [](const auto& info) { return std::string(info.param); });
+
+}  // namespace
+}  // namespace rlfj
