@@ -155,15 +155,45 @@ class Canonicalizer {
     std::vector<std::pair<numeric, int>> terms;
     for (const auto& [child, c] : coef)
       if (!c.is_zero()) terms.emplace_back(c, child);
+    return MakeAdd(constant, std::move(terms));
+  }
+
+  // constant + Σ c·child in canonical form. Terms whose coefficients agree up
+  // to sign are factored, c·a − c·b + c·d = c·(a − b + d): one product for
+  // the group instead of one per term (grouped parameter combinations such as
+  // 0.4318·(m3 + m4 + m5 + m6) are where this counts).
+  Scaled MakeAdd(const numeric& constant, std::vector<std::pair<numeric, int>> terms) {
     if (terms.empty()) return {constant, -1};
     if (terms.size() == 1 && constant.is_zero()) return {terms[0].first, terms[0].second};
     std::sort(terms.begin(), terms.end(), [&](const auto& a, const auto& b) { return Less(a.second, b.second); });
+    std::vector<std::pair<numeric, int>> factored;
+    std::vector<char> used(terms.size(), 0);
+    for (size_t a = 0; a < terms.size(); ++a) {
+      if (used[a]) continue;
+      const numeric k = GiNaC::abs(terms[a].first);
+      std::vector<std::pair<numeric, int>> group{{terms[a].first / k, terms[a].second}};
+      if (k != 1)
+        for (size_t b = a + 1; b < terms.size(); ++b)
+          if (!used[b] && GiNaC::abs(terms[b].first) == k) {
+            used[b] = 1;
+            group.emplace_back(terms[b].first / k, terms[b].second);
+          }
+      if (group.size() == 1) {
+        factored.push_back(terms[a]);
+        continue;
+      }
+      const Scaled inner = MakeAdd(0, std::move(group));
+      factored.emplace_back(k * inner.coef, inner.id);
+    }
+    if (factored.size() == 1 && constant.is_zero()) return {factored[0].first, factored[0].second};
+    if (factored.size() != terms.size())
+      std::sort(factored.begin(), factored.end(), [&](const auto& a, const auto& b) { return Less(a.second, b.second); });
     // Sign convention: the leading term's coefficient is positive.
-    const numeric sign = terms[0].first.is_negative() ? numeric(-1) : numeric(1);
+    const numeric sign = factored[0].first.is_negative() ? numeric(-1) : numeric(1);
     Node n;
     n.kind = Node::kAdd;
     n.constant = sign * constant;
-    for (auto& [c, child] : terms) n.terms.emplace_back(sign * c, child);
+    for (auto& [c, child] : factored) n.terms.emplace_back(sign * c, child);
     return {sign, Intern(std::move(n))};
   }
 

@@ -395,7 +395,11 @@ BaseParameters ComputeBase(SymbolicModel& m) {
     for (size_t k = 0; k < beta_of[j].size(); ++k) {
       const cln::cl_F& b = beta_of[j][k];
       if (cln::abs(b) < tol) continue;
-      const cln::cl_RA exact = cln::rationalize(b);
+      // The simplest rational within 30 digits of b (β is a polynomial in the
+      // exact constants of the description, so a small-denominator rational
+      // that close is β itself; rationalising all 50 digits would keep the
+      // Gram–Schmidt round-off, e.g. 1 − 1e-45 instead of 1).
+      const cln::cl_RA exact = cln::rationalize(cln::cl_float(b, cln::float_format(30)));
       const bool nice = cln::denominator(exact) < cln::cl_I("1000000000000000000") &&
                         cln::abs(cln::cl_float(exact, fmt) - b) < tol * cln::abs(b);
       terms[k][j] = GiNaC::numeric(nice ? cln::cl_N(exact) : cln::cl_N(cln::rational(b)));

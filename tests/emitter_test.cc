@@ -49,6 +49,22 @@ TEST(Emitter, SharesCommonSubexpressions) {
   EXPECT_EQ(count, 1u) << s;
 }
 
+TEST(Emitter, FactorsCoefficientsThatAgreeUpToSign) {
+  // 0.4318·a − 0.4318·b + 0.4318·c + 2·d: one product by 0.4318, not three.
+  symbol a("a"), b("b"), c("c"), d("d");
+  const ex k = GiNaC::numeric(2159, 5000);
+  Dag dag;
+  EmitFunction f{"f", "test", {"x", "out"}, {}, {{"out", {dag.Add(k * a - k * b + k * c + 2 * d)}}}, {}};
+  for (const auto& [i, sym] : {std::pair{0, a}, std::pair{1, b}, std::pair{2, c}, std::pair{3, d}})
+    f.inputs.emplace_back(sym, "x[" + std::to_string(i) + "]");
+  EmitStats st;
+  const std::string s = EmitCpp(dag, f, &st);
+  size_t count = 0;
+  for (size_t pos = s.find("0.4318"); pos != std::string::npos; pos = s.find("0.4318", pos + 1)) ++count;
+  EXPECT_EQ(count, 1u) << s;
+  EXPECT_EQ(st.flops, 5u) << s;  // 2 sums inside, 1 product, 1 product by 2, 1 sum outside
+}
+
 TEST(Emitter, DoubleLiteralsRoundTrip) {
   for (double v : {0.1, 1.0 / 3.0, -2.5, 150.0, 1e-300, 6.02214076e23}) {
     const std::string s = DoubleLiteral(v);

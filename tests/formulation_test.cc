@@ -71,6 +71,21 @@ TEST_P(Formulations, CandidatesAgreeAndTheSmallestIsKept) {
   }
 }
 
+// Grouping coefficients are polynomials in the description's exact constants
+// (e.g. 0.4318² = 0.18645124 for the PUMA), so they must come out as small
+// rationals — 1, not 1 − 1e-45 from the Gram–Schmidt round-off, which would
+// cost a product per use in the generated code.
+TEST_P(Formulations, BaseParameterCoefficientsAreExactRationals) {
+  const std::string robot = GetParam();
+  const PlantDescription d = LoadDescription(std::string(RLFJ_SOURCE_DIR) + "/robots/" + robot + ".yaml");
+  const SymbolicModel m = BuildModel(d);
+  for (const auto& terms : m.base.terms)
+    for (const auto& [j, c] : terms) {
+      ASSERT_TRUE(c.is_rational()) << d.parameters[j].name;
+      EXPECT_LT(c.denom(), GiNaC::numeric(1000000000000LL)) << robot << " " << d.parameters[j].name << ": " << c;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(SerialChains, Formulations, ::testing::Values("puma560", "planar3"),
                          [](const auto& info) { return std::string(info.param); });
 
