@@ -5,6 +5,7 @@ add_library(rlfj_codegen
   description.cc
   emitter.cc
   expression_limits.cc
+  kinematic_chain.cc
   link_design.cc
   model.cc
   ofb.cc

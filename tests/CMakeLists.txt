@@ -143,3 +143,6 @@ if(NOT RLFJ_SANITIZE)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream_example -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream_example.cmake)
   set_tests_properties(downstream_example PROPERTIES TIMEOUT 900)
 endif()
+# Generated-code speed (issue 14): the kinematic seam and the choice among formulations.
+rlfj_add_test(kinematic_chain_test SOURCES kinematic_chain_test.cc LIBS rlfj_codegen Eigen3::Eigen)
+rlfj_add_test(formulation_test SOURCES formulation_test.cc LIBS rlfj_codegen nlohmann_json::nlohmann_json)

@@ -174,24 +174,23 @@ RLFJ_GENERATED_NOINLINE void regressor_ddot(const Scalar* q, const Scalar* qd, c
   const Scalar t4 = qdd[0]*t3;
   const Scalar t5 = qd[0]*qd[1]*t0;
   const Scalar t6 = qdd[1]*t3;
-  const Scalar t7 = qd[1]*qdd[1]*t0;
-  const Scalar t8 = qd[1]*qd[1]*t3;
-  const Scalar t9 = qdd[1]*t0;
-  const Scalar t10 = 2.0*t8 - 2.0*t9;
-  const Scalar t11 = qd[0]*t10;
-  const Scalar t12 = q3d[0]*t3;
-  const Scalar t13 = qd[1]*qdd[0]*t0;
-  const Scalar t14 = q3d[1]*t3;
-  const Scalar t15 = t2 + t6;
+  const Scalar t7 = t2 + t6;
+  const Scalar t8 = qdd[0]*t7;
+  const Scalar t9 = q3d[0]*t3;
+  const Scalar t10 = qd[1]*qdd[1]*t0;
+  const Scalar t11 = qd[1]*qdd[0]*t0;
+  const Scalar t12 = (qd[1]*qd[1]*t3) - (qdd[1]*t0);
+  const Scalar t13 = qd[1]*t12;
+  const Scalar t14 = qd[0]*t12;
+  const Scalar t15 = q3d[1]*t3;
   const Scalar t16 = q3d[0]*qd[1]*t3;
-  const Scalar t17 = qdd[0]*t15;
-  const Scalar t18 = 2.0*t1 - 2.0*(qdd[1]*(t2 + t4 + t5 + t6)) + (q4d[1]*t0) - (qd[1]*(2.0*t7 - 0.5*t11 + t12 - (qd[1]*(t8 - t9)) + 2.0*t13 + t14)) - 2.0*(q3d[1]*qd[1]*t3) - (qdd[1]*t15) - (qd[0]*(2.0*t7 - 0.5*(qd[1]*t10) + t14)) - 5.0*t16 - (qdd[0]*(2.0*t2 + 2.0*t6)) - 2.0*t17 - (q3d[1]*((qd[1]*t3) + (qd[0]*t3)));
-  Y_ddot[2] = t18;
+  const Scalar t17 = (q4d[1]*t0) + 2.0*(t1 - ((qdd[1]*(t2 + t4 + t5 + t6)) + t8) - (q3d[1]*qd[1]*t3) - t8) - (qdd[1]*t7) - (qd[1]*(t9 + 2.0*(t10 + t11) - t13 - t14 + t15)) - 5.0*t16 - (qd[0]*(2.0*t10 - t13 + t15)) - (q3d[1]*((qd[1]*t3) + (qd[0]*t3)));
+  Y_ddot[2] = t17;
   Y_ddot[3] = q3d[0];
   Y_ddot[4] = Scalar(0.0);
   Y_ddot[5] = Scalar(0.0);
   Y_ddot[6] = q4d[0] + q4d[1];
-  Y_ddot[7] = t1 + 2.0*(qdd[0]*(t4 + t5)) - (qd[0]*(0.5*t11 - t12 - 2.0*t13)) - 2.0*t16 - t17 + (q3d[0]*qd[0]*t3);
+  Y_ddot[7] = t1 + (qd[0]*(t9 - t14 + 2.0*t11)) + 2.0*((qdd[0]*(t4 + t5)) - t16) - t8 + (q3d[0]*qd[0]*t3);
   Y_ddot[8] = Scalar(0.0);
   Y_ddot[9] = q3d[1];
 }
@@ -205,6 +204,27 @@ RLFJ_GENERATED_NOINLINE void base_parameters(const Scalar* theta, Scalar* theta_
   theta_b[2] = theta[2];
   theta_b[3] = theta[3];
   theta_b[4] = theta[4];
+}
+
+// M(q), V_m q̇ + G and F_d q̇ in one call: one sin/cos per angle and common subexpressions shared by all three.
+template <typename Scalar>
+RLFJ_GENERATED_NOINLINE void evaluate_all(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* M, Scalar* h, Scalar* f) {
+  using std::cos;
+  using std::sin;
+  (void)q;
+  (void)qd;
+  (void)theta;
+  const Scalar t0 = theta[2]*cos(q[1]);
+  M[0] = theta[0] + 2.0*t0;
+  const Scalar t1 = theta[1] + t0;
+  M[1] = t1;
+  M[2] = t1;
+  M[3] = theta[1];
+  const Scalar t2 = sin(q[1]);
+  h[0] = -((qd[1]*((qd[0]*theta[2]*t2) + (qd[1]*theta[2]*t2))) + (qd[0]*qd[1]*theta[2]*t2));
+  h[1] = qd[0]*qd[0]*theta[2]*t2;
+  f[0] = qd[0]*theta[3];
+  f[1] = qd[1]*theta[4];
 }
 
 // V_m as printed in the source of the description; for comparison only, never used by the model.

@@ -141,18 +141,17 @@ RLFJ_GENERATED_NOINLINE void regressor_dot(const Scalar* q, const Scalar* qd, co
   const Scalar t0 = cos(q[1]);
   const Scalar t1 = q3d[0]*t0;
   const Scalar t2 = sin(q[1]);
-  const Scalar t3 = qd[1]*qdd[0]*t2;
-  const Scalar t4 = qd[1]*qd[1]*t0;
-  const Scalar t5 = qdd[1]*t2;
-  const Scalar t6 = 0.5*(qdd[0]*t2) + 0.5*(qd[0]*qd[1]*t0);
-  Y_dot[2] = t1 - 0.5*(qd[0]*qdd[1]*t2) - 1.5*t3 - (qd[0]*(0.5*t4 + 0.5*t5)) - (qd[1]*t6);
-  Y_dot[3] = -((qd[1]*(t4 + t5)) - (q3d[1]*t0) + 2.0*(qd[1]*qdd[1]*t2));
+  const Scalar t3 = (qd[1]*qd[1]*t0) + (qdd[1]*t2);
+  const Scalar t4 = (qdd[0]*t2) + (qd[0]*qd[1]*t0);
+  const Scalar t5 = qd[1]*qdd[0]*t2;
+  Y_dot[2] = t1 - 0.5*((qd[0]*qdd[1]*t2) + (qd[0]*t3) + (qd[1]*t4)) - 1.5*t5;
+  Y_dot[3] = -((qd[1]*t3) - (q3d[1]*t0) + 2.0*(qd[1]*qdd[1]*t2));
   Y_dot[4] = qdd[0];
   Y_dot[5] = Scalar(0.0);
   Y_dot[6] = Scalar(0.0);
   Y_dot[7] = q3d[0] + q3d[1];
-  Y_dot[8] = 0.5*(qd[0]*qdd[0]*t2) + (qd[0]*t6);
-  Y_dot[9] = t1 - t3;
+  Y_dot[8] = 0.5*((qd[0]*qdd[0]*t2) + (qd[0]*t4));
+  Y_dot[9] = t1 - t5;
   Y_dot[10] = Scalar(0.0);
   Y_dot[11] = qdd[1];
 }
@@ -172,25 +171,23 @@ RLFJ_GENERATED_NOINLINE void regressor_ddot(const Scalar* q, const Scalar* qd, c
   const Scalar t0 = cos(q[1]);
   const Scalar t1 = q4d[0]*t0;
   const Scalar t2 = sin(q[1]);
-  const Scalar t3 = qd[1]*qdd[1]*t0;
-  const Scalar t4 = (qd[1]*qd[1]*t2) - (qdd[1]*t0);
-  const Scalar t5 = qd[1]*t4;
-  const Scalar t6 = q3d[1]*t2;
-  const Scalar t7 = 0.5*(q3d[0]*t2) - 0.5*(qd[0]*t4) + (qd[1]*qdd[0]*t0);
-  const Scalar t8 = qd[1]*qd[1]*t0;
-  const Scalar t9 = qdd[1]*t2;
-  const Scalar t10 = q3d[0]*qd[1]*t2;
-  const Scalar t11 = 0.5*(qdd[0]*t2) + 0.5*(qd[0]*qd[1]*t0);
-  const Scalar t12 = t8 + t9;
-  const Scalar t13 = qdd[0]*t12;
-  Y_ddot[2] = t1 - 0.5*(q3d[1]*qd[0]*t2) - (qd[0]*(t3 - 0.5*t5 + 0.5*t6)) - (qd[1]*t7) - 2.0*(qdd[0]*(0.5*t8 + 0.5*t9)) - 2.5*t10 - 2.0*(qdd[1]*t11) - t13;
-  Y_ddot[3] = (q4d[1]*t0) - 3.0*(q3d[1]*qd[1]*t2) - 3.0*(qdd[1]*t12) - (qd[1]*(2.0*t3 - t5 + t6));
+  const Scalar t3 = (qdd[0]*t2) + (qd[0]*qd[1]*t0);
+  const Scalar t4 = qd[1]*qdd[1]*t0;
+  const Scalar t5 = (qd[1]*qd[1]*t2) - (qdd[1]*t0);
+  const Scalar t6 = qd[1]*t5;
+  const Scalar t7 = q3d[1]*t2;
+  const Scalar t8 = q3d[0]*qd[1]*t2;
+  const Scalar t9 = 0.5*((q3d[0]*t2) - (qd[0]*t5)) + (qd[1]*qdd[0]*t0);
+  const Scalar t10 = (qd[1]*qd[1]*t0) + (qdd[1]*t2);
+  const Scalar t11 = qdd[0]*t10;
+  Y_ddot[2] = t1 - (qdd[1]*t3) - (qd[0]*(t4 - 0.5*(t6 - t7))) - 0.5*((q3d[1]*qd[0]*t2) + t8) - (qd[1]*t9) - 2.0*(t8 + t11);
+  Y_ddot[3] = (q4d[1]*t0) - 3.0*((q3d[1]*qd[1]*t2) + (qdd[1]*t10)) - (qd[1]*(2.0*t4 - t6 + t7));
   Y_ddot[4] = q3d[0];
   Y_ddot[5] = Scalar(0.0);
   Y_ddot[6] = Scalar(0.0);
   Y_ddot[7] = q4d[0] + q4d[1];
-  Y_ddot[8] = 2.0*(qdd[0]*t11) + (qd[0]*t7) + 0.5*(q3d[0]*qd[0]*t2);
-  Y_ddot[9] = t1 - 2.0*t10 - t13;
+  Y_ddot[8] = (qdd[0]*t3) + (qd[0]*t9) + 0.5*(q3d[0]*qd[0]*t2);
+  Y_ddot[9] = t1 - 2.0*t8 - t11;
   Y_ddot[10] = Scalar(0.0);
   Y_ddot[11] = q3d[1];
 }
@@ -205,6 +202,27 @@ RLFJ_GENERATED_NOINLINE void base_parameters(const Scalar* theta, Scalar* theta_
   theta_b[3] = theta[3];
   theta_b[4] = theta[4];
   theta_b[5] = theta[5];
+}
+
+// M(q), V_m q̇ + G and F_d q̇ in one call: one sin/cos per angle and common subexpressions shared by all three.
+template <typename Scalar>
+RLFJ_GENERATED_NOINLINE void evaluate_all(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* M, Scalar* h, Scalar* f) {
+  using std::cos;
+  using std::sin;
+  (void)q;
+  (void)qd;
+  (void)theta;
+  const Scalar t0 = cos(q[1]);
+  M[0] = theta[0] + (theta[2]*t0);
+  const Scalar t1 = theta[1] + (theta[3]*t0);
+  M[1] = t1;
+  M[2] = t1;
+  M[3] = theta[1];
+  const Scalar t2 = sin(q[1]);
+  h[0] = -((qd[1]*(0.5*(qd[0]*theta[2]*t2) + (qd[1]*theta[3]*t2))) + 0.5*(qd[0]*qd[1]*theta[2]*t2));
+  h[1] = 0.5*(qd[0]*qd[0]*theta[2]*t2);
+  f[0] = qd[0]*theta[4];
+  f[1] = qd[1]*theta[5];
 }
 
 // V_m as printed in the source of the description; for comparison only, never used by the model.
