@@ -23,7 +23,9 @@ pybind11_add_module(rlfj_python rlfj_module.cc ${RLFJ_SOURCE_ROOT}/cli/eval_comm
 set_target_properties(rlfj_python PROPERTIES OUTPUT_NAME rlfj LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(rlfj_python PRIVATE ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_python PRIVATE rlfj_runtime rlfj_robots rlfj_core nlohmann_json::nlohmann_json)
-set(RLFJ_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "where cmake --install puts the rlfj module")
+# Debian's python3 searches <prefix>/lib/python3.X/dist-packages for /usr/local.
+set(RLFJ_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
+    CACHE STRING "where cmake --install puts the rlfj module")
 install(TARGETS rlfj_python LIBRARY DESTINATION ${RLFJ_PYTHON_INSTALL_DIR})
 
 if(RLFJ_BUILD_TESTS)
