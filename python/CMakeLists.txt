@@ -1,6 +1,11 @@
 # The Python module `rlfj` (issue 12): pybind11 from Debian's python3-pybind11,
 # numpy arrays in and out. The libraries it links are built
 # position-independent so that they can go into the extension module.
+if(RLFJ_SANITIZE)
+  # An ASan-instrumented extension needs the ASan runtime preloaded into python3.
+  message(STATUS "rlfj: the Python module is not built with the sanitizers")
+  return()
+endif()
 find_package(Python3 COMPONENTS Interpreter Development)
 if(Python3_FOUND)
   execute_process(COMMAND ${Python3_EXECUTABLE} -m pybind11 --cmakedir OUTPUT_VARIABLE RLFJ_PYBIND11_DIR
