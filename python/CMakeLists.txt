@@ -1,6 +1,11 @@
 # The Python module `rlfj` (issue 12): pybind11 from Debian's python3-pybind11,
 # numpy arrays in and out. The libraries it links are built
 # position-independent so that they can go into the extension module.
+if(RLFJ_SANITIZE)
+  # An ASan-instrumented extension needs the ASan runtime preloaded into python3.
+  message(STATUS "rlfj: the Python module is not built with the sanitizers")
+  return()
+endif()
 find_package(Python3 COMPONENTS Interpreter Development)
 if(Python3_FOUND)
   execute_process(COMMAND ${Python3_EXECUTABLE} -m pybind11 --cmakedir OUTPUT_VARIABLE RLFJ_PYBIND11_DIR
@@ -23,7 +28,9 @@ pybind11_add_module(rlfj_python rlfj_module.cc ${RLFJ_SOURCE_ROOT}/cli/eval_comm
 set_target_properties(rlfj_python PROPERTIES OUTPUT_NAME rlfj LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(rlfj_python PRIVATE ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_python PRIVATE rlfj_runtime rlfj_robots rlfj_core nlohmann_json::nlohmann_json)
-set(RLFJ_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "where cmake --install puts the rlfj module")
+# Debian's python3 searches <prefix>/lib/python3.X/dist-packages for /usr/local.
+set(RLFJ_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
+    CACHE STRING "where cmake --install puts the rlfj module")
 install(TARGETS rlfj_python LIBRARY DESTINATION ${RLFJ_PYTHON_INSTALL_DIR})
 
 if(RLFJ_BUILD_TESTS)
