@@ -6,6 +6,12 @@ if(RLFJ_SANITIZE)
   message(STATUS "rlfj: the Python module is not built with the sanitizers")
   return()
 endif()
+# The Debian packages the module needs (python3-numpy, python3-pybind11,
+# python3-pytest) belong to the system interpreter; a python3 earlier on PATH
+# (pyenv, a venv) would build a module that cannot import numpy.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter Development)
 if(Python3_FOUND)
   execute_process(COMMAND ${Python3_EXECUTABLE} -m pybind11 --cmakedir OUTPUT_VARIABLE RLFJ_PYBIND11_DIR
