@@ -97,6 +97,7 @@ json StatsJson(const SimulationResult& r) {
           {"nonlin_iters", s.nonlin_iters},
           {"nonlin_conv_fails", s.nonlin_conv_fails},
           {"lin_setups", s.lin_setups},
+          {"guard_evals", s.guard_evals},
           {"reinits", s.reinits},
           {"reinit_seconds", s.reinit_seconds},
           {"integrate_seconds", s.integrate_seconds}};

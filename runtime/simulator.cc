@@ -105,21 +105,20 @@ class ClosedLoop {
     stopped_by = "stop_when.max_wall_seconds";
     return true;
   }
-  // CVODE root functions of the guard (continuous mode), smooth in the state:
-  // g_i = max_abs_u² − u_i², g_n+i = max_abs_error² − e_i² (e = q_d − q). A
-  // root where g decreases is a limit being crossed.
+  // CVODE root functions of the guard (continuous mode): g_i = max_abs_u −
+  // |u_i|, g_n+i = max_abs_error − |e_i| (e = q_d − q), smooth near their
+  // roots. A root where g decreases is a limit being crossed.
   int NumRoots() const { return 2 * n_; }
   void Roots(double t, const double* X, double* g) {
     trajectory_.Evaluate(t, &jet_);
     u_.resize(static_cast<size_t>(n_));
     xc_dot_.resize(static_cast<size_t>(nc_));
     const ControllerStatus s = controller_.Evaluate(t, jet_, X, X + 2 * n_, X + 4 * n_, u_.data(), xc_dot_.data());
-    const double u2 = guard_.max_abs_u * guard_.max_abs_u, e2 = guard_.max_abs_error * guard_.max_abs_error;
     for (int i = 0; i < n_; ++i) {
       // A controller error or a non-finite value is reported elsewhere; it is no crossing.
-      g[i] = s.ok && std::isfinite(u_[i]) ? u2 - u_[i] * u_[i] : 1.0;
+      g[i] = s.ok && std::isfinite(u_[i]) ? guard_.max_abs_u - std::abs(u_[i]) : 1.0;
       const double e = jet_[0][i] - X[i];
-      g[n_ + i] = std::isfinite(e) ? e2 - e * e : 1.0;
+      g[n_ + i] = std::isfinite(e) ? guard_.max_abs_error - std::abs(e) : 1.0;
     }
   }
 
@@ -313,6 +312,7 @@ class Integrator {
     Check(CVodeRootInit(mem_, loop_->NumRoots(), RootFn), "CVodeRootInit");
     std::vector<int> falling(static_cast<size_t>(loop_->NumRoots()), -1);
     Check(CVodeSetRootDirection(mem_, falling.data()), "CVodeSetRootDirection");
+    guard_roots_ = true;
   }
   // The index of the root function found by the last CV_ROOT_RETURN.
   int RootFound() const {
@@ -335,6 +335,7 @@ class Integrator {
     CVodeGetNumNonlinSolvIters(mem_, &v), s->nonlin_iters += v;
     CVodeGetNumNonlinSolvConvFails(mem_, &v), s->nonlin_conv_fails += v;
     CVodeGetNumLinSolvSetups(mem_, &v), s->lin_setups += v;
+    if (guard_roots_) CVodeGetNumGEvals(mem_, &v), s->guard_evals += v;
   }
 
  private:
@@ -360,6 +361,7 @@ class Integrator {
   SUNNonlinearSolver NLS_ = nullptr;
   void* mem_ = nullptr;
   ErrorSink errors_;
+  bool guard_roots_ = false;
 };
 
 std::string CvodeFailure(int flag, double t, const Integrator& integ, const ClosedLoop& loop) {

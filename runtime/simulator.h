@@ -137,6 +137,7 @@ struct IntegratorStats {
   long nonlin_iters = 0;
   long nonlin_conv_fails = 0;
   long lin_setups = 0;
+  long guard_evals = 0;          // evaluations of the divergence guard's root functions (continuous mode)
   long reinits = 0;              // CVodeReInit calls (one per sample period)
   double reinit_seconds = 0;     // wall time inside CVodeReInit
   double integrate_seconds = 0;  // wall time inside CVode
