@@ -4,6 +4,7 @@
 // magnitude (D A D⁻¹ has the same eigenvalues), and a triangular matrix whose
 // eigenvalue condition numbers have a closed form.
 #include "verify/eigenvalues.h"
+#include "verify/stability_margin.h"
 
 #include <gtest/gtest.h>
 
@@ -137,6 +138,29 @@ TEST(BalancedEigenvalues, ADefectiveEigenvalueStaysWithinItsBound) {
     EXPECT_LT(std::abs(e.value - 2.0), 1e-4);
     EXPECT_GT(e.error_bound, std::abs(e.value - 2.0));
   }
+}
+
+TEST(StabilityMargin, AVerdictIsUncertainWhenABoundCrossesTheMargin) {
+  auto ev = [](std::complex<double> v, double bound) { return Eigenvalue{v, 1.0, bound}; };
+  // Continuous: Re λ = −1e-6 with a bound of 1e-5 reaches the axis.
+  ContinuousMargin c = ContinuousMarginOf({ev({0, 0}, 0), ev({-1e-6, 3}, 1e-5), ev({-2, 0}, 1e-12)}, 1e-9);
+  EXPECT_TRUE(c.uncertain);
+  EXPECT_EQ(c.neutral, 1);
+  EXPECT_EQ(c.rightmost, std::complex<double>(-1e-6, 3));
+  EXPECT_EQ(c.rightmost_error, 1e-5);
+  EXPECT_FALSE(ContinuousMarginOf({ev({-1e-6, 3}, 1e-7), ev({-2, 0}, 1e-12)}, 1e-9).uncertain);
+  // Sampled: ρ = 0.99999 ± 1e-4 contains 1; ± 1e-6 does not; neutral ones excluded.
+  SpectralRadius r = SpectralRadiusOf({ev({1, 0}, 0), ev({0.99999, 0}, 1e-4), ev({0.5, 0.1}, 1e-3)}, 1e-8);
+  EXPECT_TRUE(r.uncertain);
+  EXPECT_EQ(r.neutral, 1);
+  EXPECT_DOUBLE_EQ(r.value, 0.99999);
+  EXPECT_NEAR(r.error, 1e-4, 1e-15);
+  r = SpectralRadiusOf({ev({0.99999, 0}, 1e-6), ev({0.5, 0.1}, 1e-3)}, 1e-8);
+  EXPECT_FALSE(r.uncertain);
+  // The radius' interval comes from any eigenvalue: a smaller one with a large bound widens it.
+  r = SpectralRadiusOf({ev({0.9, 0}, 1e-6), ev({0.8, 0}, 0.3)}, 1e-8);
+  EXPECT_TRUE(r.uncertain);
+  EXPECT_NEAR(r.error, 0.2, 1e-12);
 }
 
 TEST(BalancedEigenvalues, RejectsANonSquareMatrix) {

@@ -1,5 +1,6 @@
 add_library(rlfj_verify check_result.cc controller_checks.cc eigenvalues.cc flow_rates.cc gain_analysis.cc gain_tuning.cc model_checks.cc
   ofb_lyapunov.cc
+  stability_margin.cc
   trajectory_points.cc)
 target_include_directories(rlfj_verify PUBLIC ${RLFJ_SOURCE_ROOT})
 # LAPACK's dgeevx (balancing, eigenvalue condition numbers) through LAPACKE.

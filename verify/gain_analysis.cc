@@ -10,6 +10,7 @@
 #include "runtime/plant.h"
 #include "verify/closed_loop.h"
 #include "verify/eigenvalues.h"
+#include "verify/stability_margin.h"
 
 namespace rlfj {
 namespace {
@@ -145,20 +146,12 @@ Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at
     return a.value.real() != b.value.real() ? a.value.real() > b.value.real() : a.value.imag() > b.value.imag();
   });
   Split(ev, &lin.eigenvalues, &lin.condition, &lin.error_bound);
-  lin.rightmost = Cplx(-INFINITY, 0);
-  for (const Eigenvalue& e : ev) {
-    const Cplx l = e.value;
-    lin.fastest = std::max(lin.fastest, std::abs(l));
-    if (std::abs(l) < 1e-9) {
-      ++lin.neutral;
-      continue;
-    }
-    if (l.real() > lin.rightmost.real()) {
-      lin.rightmost = l;
-      lin.rightmost_error = e.error_bound;
-    }
-    if (std::abs(l.real()) <= e.error_bound) lin.verdict_uncertain = true;
-  }
+  const ContinuousMargin m = ContinuousMarginOf(ev, 1e-9);
+  lin.rightmost = m.rightmost;
+  lin.rightmost_error = m.rightmost_error;
+  lin.fastest = m.fastest;
+  lin.neutral = m.neutral;
+  lin.verdict_uncertain = m.uncertain;
   return lin;
 }
 
@@ -266,18 +259,11 @@ SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopP
     return ma != mb ? ma > mb : a.value.imag() > b.value.imag();
   });
   Split(ev, &s.eigenvalues, &s.condition, &s.error_bound);
-  double lo = 0, hi = 0;
-  for (const Eigenvalue& e : ev) {
-    if (std::abs(e.value - 1.0) < 1e-8) {
-      ++s.neutral;
-      continue;
-    }
-    s.spectral_radius = std::max(s.spectral_radius, std::abs(e.value));
-    lo = std::max(lo, std::abs(e.value) - e.error_bound);
-    hi = std::max(hi, std::abs(e.value) + e.error_bound);
-  }
-  s.spectral_radius_error = std::max(hi - s.spectral_radius, s.spectral_radius - lo);
-  s.verdict_uncertain = lo < 1 && hi >= 1;
+  const SpectralRadius rho = SpectralRadiusOf(ev, 1e-8);
+  s.spectral_radius = rho.value;
+  s.spectral_radius_error = rho.error;
+  s.neutral = rho.neutral;
+  s.verdict_uncertain = rho.uncertain;
   return s;
 }
 
