@@ -6,7 +6,6 @@
 #include <string>
 
 #include "runtime/accuracy.h"
-
 #include "runtime/run_summary.h"
 #include "runtime/scenario.h"
 #include "runtime/simulator.h"
