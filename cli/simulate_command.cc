@@ -126,8 +126,16 @@ std::string CompareRuns(const std::vector<std::string>& dirs) {
                                  ? fmt::format("{:g} Hz {}", opt["sample_rate"].get<double>(),
                                                opt["controller_discretisation"].get<std::string>())
                                  : "continuous";
+    // With an accuracy check over the whole run, its bound (runtime/accuracy.h).
+    auto bound = [&](size_t i, const char* metric) -> std::string {
+      if (!m.contains("accuracy") || !m["accuracy"].value("whole_run", false)) return "";
+      for (const auto& a : m["accuracy"]["metrics"])
+        if (a["name"] == metric && i < a["bound"].size()) return fmt::format(" ± {:.2g}", a["bound"][i].get<double>());
+      return "";
+    };
     auto cell = [&](size_t i, const char* key) {
-      return i < j.size() ? fmt::format("{:.4g}", j[i][key].get<double>()) : std::string("-");
+      const char* metric = std::string(key) == "max_abs_u" ? "max_abs_u" : "max_abs_error_ss_deg";
+      return i < j.size() ? fmt::format("{:.4g}", j[i][key].get<double>()) + bound(i, metric) : std::string("-");
     };
     t += fmt::format("| {} | {} | {} | {} | {:.4g} | {} | {} | {} | {} |\n", m["scenario"]["name"].get<std::string>(),
                      m["controller"]["name"].get<std::string>(), mode, m["status"].get<std::string>(),
