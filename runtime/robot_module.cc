@@ -144,6 +144,61 @@ std::string Head(const std::string& text, int lines) {
   return pos == std::string::npos ? text : text.substr(0, pos) + "\n...";
 }
 
+// Compiles `units` (including headers from `dir`) and links them into
+// cache/KEY/module.so: built in a private sibling folder that is renamed into
+// place, so that concurrent builds of the same key never see half a module.
+// On failure only the log is kept (cache/KEY-failed.log) and the error names
+// the robot.
+void CompileIntoCache(const fs::path& dir, const std::string& robot, const std::vector<Unit>& units,
+                      const fs::path& cache, const std::string& key, const ModuleToolchain& tc) {
+  fs::create_directories(cache);
+  const fs::path tmp = cache / (key + ".tmp-" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  std::vector<std::vector<std::string>> compiles;
+  std::vector<std::string> link = {tc.compiler};
+  link.insert(link.end(), tc.link_flags.begin(), tc.link_flags.end());
+  for (const Unit& u : units) {
+    WriteAtomically(tmp / u.file, u.text);
+    std::vector<std::string> argv = {tc.compiler};
+    argv.insert(argv.end(), tc.compile_flags.begin(), tc.compile_flags.end());
+    const std::string obj = (tmp / u.file).replace_extension(".o").string();
+    for (const std::string& a : {std::string("-I"), fs::absolute(dir).string(), std::string("-I"),
+                                 tc.include_dir.string(), std::string("-c"), (tmp / u.file).string(),
+                                 std::string("-o"), obj})
+      argv.push_back(a);
+    compiles.push_back(argv);
+    link.push_back(obj);
+  }
+  link.push_back("-o");
+  link.push_back((tmp / "module.so").string());
+  std::vector<ProcessResult> results = RunProcesses(compiles, tc.jobs);
+  std::string log;
+  int failed = 0;
+  for (size_t i = 0; i < results.size(); ++i) {
+    log += "$ " + JoinFlags(compiles[i]) + "\n" + results[i].output;
+    if (results[i].exit_code != 0 && !failed) failed = static_cast<int>(i) + 1;
+  }
+  if (!failed) {
+    results.push_back(RunProcess(link));
+    log += "$ " + JoinFlags(link) + "\n" + results.back().output;
+    if (results.back().exit_code != 0) failed = static_cast<int>(results.size());
+  }
+  if (failed) {
+    const fs::path failed_log = cache / (key + "-failed.log");
+    WriteAtomically(failed_log, log);
+    fs::remove_all(tmp);
+    const ProcessResult& r = results[static_cast<size_t>(failed - 1)];
+    throw std::runtime_error("robot '" + robot + "': compiling its generated code into a module failed (" +
+                             tc.compiler + " exited with " + std::to_string(r.exit_code) + "):\n" +
+                             Head(r.output, 20) + "\nfull log: " + failed_log.string());
+  }
+  WriteAtomically(tmp / "build.log", log);
+  std::error_code ec;
+  fs::rename(tmp, cache / key, ec);
+  if (ec) fs::remove_all(tmp);  // another process cached the same key first
+}
+
 [[noreturn]] void Reject(const std::string& robot, const fs::path& module, const std::string& why) {
   throw std::runtime_error("robot '" + robot + "': module " + module.string() + " rejected: " + why +
                            "; rebuild it with 'rlfj codegen' from the robot's description");
@@ -223,54 +278,7 @@ ModuleBuild BuildRobotModule(const fs::path& dir, const ModuleToolchain& tc) {
   if (fs::exists(entry / "module.so")) {
     build.from_cache = true;
   } else {
-    fs::create_directories(cache);
-    const fs::path tmp = cache / (key + ".tmp-" + std::to_string(::getpid()));
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
-    const std::vector<Unit> units = ModuleUnits(robot, controllers, sources);
-    std::vector<std::vector<std::string>> compiles;
-    std::vector<std::string> link = {tc.compiler};
-    link.insert(link.end(), tc.link_flags.begin(), tc.link_flags.end());
-    for (const Unit& u : units) {
-      WriteAtomically(tmp / u.file, u.text);
-      std::vector<std::string> argv = {tc.compiler};
-      argv.insert(argv.end(), tc.compile_flags.begin(), tc.compile_flags.end());
-      const std::string obj = (tmp / u.file).replace_extension(".o").string();
-      for (const std::string& a : {std::string("-I"), fs::absolute(dir).string(), std::string("-I"),
-                                   tc.include_dir.string(), std::string("-c"), (tmp / u.file).string(),
-                                   std::string("-o"), obj})
-        argv.push_back(a);
-      compiles.push_back(argv);
-      link.push_back(obj);
-    }
-    link.push_back("-o");
-    link.push_back((tmp / "module.so").string());
-    std::vector<ProcessResult> results = RunProcesses(compiles, tc.jobs);
-    std::string log;
-    int failed = 0;
-    for (size_t i = 0; i < results.size(); ++i) {
-      log += "$ " + JoinFlags(compiles[i]) + "\n" + results[i].output;
-      if (results[i].exit_code != 0 && !failed) failed = static_cast<int>(i) + 1;
-    }
-    if (!failed) {
-      results.push_back(RunProcess(link));
-      log += "$ " + JoinFlags(link) + "\n" + results.back().output;
-      if (results.back().exit_code != 0) failed = static_cast<int>(results.size());
-    }
-    if (failed) {
-      // Keep the log, not the half-built folder.
-      const fs::path failed_log = cache / (key + "-failed.log");
-      WriteAtomically(failed_log, log);
-      fs::remove_all(tmp);
-      const ProcessResult& r = results[static_cast<size_t>(failed - 1)];
-      throw std::runtime_error("robot '" + robot + "': compiling its generated code into a module failed (" +
-                               tc.compiler + " exited with " + std::to_string(r.exit_code) + "):\n" +
-                               Head(r.output, 20) + "\nfull log: " + failed_log.string());
-    }
-    WriteAtomically(tmp / "build.log", log);
-    std::error_code ec;
-    fs::rename(tmp, entry, ec);
-    if (ec) fs::remove_all(tmp);  // another process cached the same key first
+    CompileIntoCache(dir, robot, ModuleUnits(robot, controllers, sources), cache, key, tc);
   }
   const fs::path part = dir / (".module.so.tmp-" + std::to_string(::getpid()));
   fs::copy_file(entry / "module.so", part, fs::copy_options::overwrite_existing);
