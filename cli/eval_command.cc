@@ -77,14 +77,19 @@ OJson Block(const std::vector<double>& v, const BlockInfo& b) {
 
 Json ParsePoint(const std::string& text, const std::string& file, JsonLines* lines) {
   if (text.size() > (16u << 20)) throw InputError(file, 1, "", "file too large (more than 16 MiB)");
-  *lines = ScanJson(text, file, kMaxPointMagnitude);
+  std::vector<std::pair<std::size_t, std::string>> starts;
+  *lines = ScanJson(text, file, kMaxPointMagnitude, &starts);
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
-    // e.byte is 1-based, the position just past where parsing stopped.
+    // e.byte is 1-based, the position just past where parsing stopped; the
+    // key is that of the last value that started before it.
+    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    std::string key;
+    for (const auto& [offset, path] : starts)
+      if (offset <= at) key = path;
     const std::string what = e.what();
-    throw InputError(file, LineOfOffset(text, e.byte > 0 ? e.byte - 1 : 0), "",
-                     "malformed JSON:" + what.substr(what.find(':') + 1));
+    throw InputError(file, LineOfOffset(text, at), key, "malformed JSON:" + what.substr(what.find(':') + 1));
   } catch (const Json::exception& e) {
     throw InputError(file, 1, "", std::string("malformed JSON: ") + e.what());
   }

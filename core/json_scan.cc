@@ -12,7 +12,8 @@ namespace rlfj {
 
 int LineOfOffset(const std::string& text, std::size_t offset) { return PositionOf(text, offset).line; }
 
-JsonLines ScanJson(const std::string& text, const std::string& file, double max_magnitude) {
+JsonLines ScanJson(const std::string& text, const std::string& file, double max_magnitude,
+                   std::vector<std::pair<std::size_t, std::string>>* starts) {
   if (const std::size_t bad = FirstInvalidUtf8(text); bad != std::string::npos) {
     const TextPosition p = PositionOf(text, bad);
     throw InputError(file, p.line, "", "invalid UTF-8 at column " + std::to_string(p.column));
@@ -35,13 +36,14 @@ JsonLines ScanJson(const std::string& text, const std::string& file, double max_
     if (f.object) return f.path.empty() ? f.key : f.path + "." + f.key;
     return f.path + "[" + std::to_string(f.index) + "]";
   };
+  const std::size_t n = text.size();
+  std::size_t i = 0;
   auto begin_value = [&]() {
     const std::string p = value_path();
     lines.emplace(p, line);
+    if (starts) starts->emplace_back(i, p);
     return p;
   };
-  const std::size_t n = text.size();
-  std::size_t i = 0;
   while (i < n) {
     const char c = text[i];
     if (c == '\n') {
@@ -115,9 +117,10 @@ JsonLines ScanJson(const std::string& text, const std::string& file, double max_
       continue;
     }
     // true, false, null, and anything else (which the parser will reject).
-    if (c >= 'a' && c <= 'z') {
+    auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z'); };
+    if (letter(c)) {  // NaN, Infinity: not JSON, but the error should name their key
       begin_value();
-      while (i < n && text[i] >= 'a' && text[i] <= 'z') ++i;
+      while (i < n && letter(text[i])) ++i;
     } else {
       ++i;
     }

@@ -3,6 +3,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rlfj {
 
@@ -19,7 +21,10 @@ inline constexpr int kMaxJsonDepth = 64;
 // silently) and a number that is not a finite double (1e999 overflows) or is
 // above `max_magnitude`. Syntax errors are left to the parser (its byte
 // offset gives their line, see LineOfOffset).
-JsonLines ScanJson(const std::string& text, const std::string& file, double max_magnitude);
+// `starts`, if given, receives (byte offset, key path) of every value in file
+// order, so that a parser error at an offset can name the key it is in.
+JsonLines ScanJson(const std::string& text, const std::string& file, double max_magnitude,
+                   std::vector<std::pair<std::size_t, std::string>>* starts = nullptr);
 
 // The line of byte `offset` of `text` (1-based).
 int LineOfOffset(const std::string& text, std::size_t offset);

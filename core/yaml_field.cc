@@ -72,11 +72,15 @@ std::string YamlField::AsString() const {
   return node_.as<std::string>();
 }
 
-std::string YamlField::AsLabel(std::size_t max_bytes) const {
+std::string YamlField::AsLabel(std::size_t max_bytes, bool multiline) const {
   const std::string s = AsString();
   if (s.size() > max_bytes) Fail("too long (" + std::to_string(s.size()) + " bytes, at most " + std::to_string(max_bytes) + ")");
-  for (const unsigned char c : s)
-    if (c < 0x20 || c == 0x7f) Fail("must be one line of printable text (no newline, tab or control character)");
+  for (const unsigned char c : s) {
+    if (multiline && (c == '\n' || c == '\t')) continue;
+    if (c < 0x20 || c == 0x7f)
+      Fail(multiline ? "must be printable text (no control character but newline and tab)"
+                     : "must be one line of printable text (no newline, tab or control character)");
+  }
   return s;
 }
 

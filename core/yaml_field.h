@@ -47,8 +47,9 @@ class YamlField {
   std::string AsString() const;
   // A one-line text of at most max_bytes bytes with no control characters
   // (newline, tab, escape, DEL): names and titles that reach plots, reports
-  // and file headers.
-  std::string AsLabel(std::size_t max_bytes = 200) const;
+  // and file headers. With `multiline`, newlines and tabs are allowed (free
+  // text that only reaches JSON, which escapes them).
+  std::string AsLabel(std::size_t max_bytes = 200, bool multiline = false) const;
   // A finite decimal number with |x| <= kMaxMagnitude (ParseFiniteNumber:
   // 1e400 overflows and is refused here, at its line, not turned into inf).
   double AsDouble() const;

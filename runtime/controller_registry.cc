@@ -88,12 +88,10 @@ std::vector<double> PackedGains(const RobotModel& robot, const char* kind, const
   }
   PsfbGainMap map;
   for (const std::string& key : gains.Keys()) {
+    // Through YamlField's number rules (finite, bounded, decimal), like every
+    // other number of a scenario.
     const YamlField v = gains[key];
-    try {
-      map[key] = v.node().IsSequence() ? v.node().as<std::vector<double>>() : std::vector<double>{v.node().as<double>()};
-    } catch (const YAML::Exception&) {
-      v.Fail("expected a number or a list of numbers");
-    }
+    map[key] = v.node().IsSequence() ? v.AsVector(v.node().size()) : std::vector<double>{v.AsDouble()};
   }
   try {
     return PackGains(robot, kind, map);

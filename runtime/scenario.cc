@@ -245,7 +245,7 @@ Scenario Parse(const YamlField& root, const std::string& text) {
   s.source_text = text;
   // The name reaches plot titles, summary.md and meta.json: one line of text.
   s.name = root["name"].present() ? root["name"].AsLabel() : std::filesystem::path(s.file).stem().string();
-  if (root["description"].present()) s.description = root["description"].AsLabel(4000);
+  if (root["description"].present()) s.description = root["description"].AsLabel(4000, /*multiline=*/true);
 
   const YamlField robot = root.Require("robot");
   try {

@@ -9,12 +9,24 @@ hangs (no exit within TIMEOUT s), injections (a marker file appeared) and
 outputs lost (a refused `simulate --force` or `codegen --force` damaged the
 earlier output).
 
-    python3 scripts/hostile_inputs.py build/cli/rlfj
-"""
-import os, re, shutil, signal, subprocess, sys, tempfile, hashlib
+    python3 scripts/hostile_inputs.py build/cli/rlfj [--corpus-only]
 
-RLFJ = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "build/cli/rlfj")
-TIMEOUT = 60
+It also runs the corpus (tests/data/bad/EXPECTED.tsv) the same way, so that
+an older binary can be measured on both. Every run is capped (file size 200
+MB, address space 4 GB, TIMEOUT s): an old binary's log bomb or hang stays
+contained.
+"""
+import os, re, shutil, signal, subprocess, sys, tempfile, hashlib, json, resource
+
+RLFJ = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith("--") else "build/cli/rlfj")
+CORPUS_ONLY = "--corpus-only" in sys.argv
+TIMEOUT = 30
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+
+
+def limits():
+    resource.setrlimit(resource.RLIMIT_FSIZE, (200 << 20, 200 << 20))
+    resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))
 tmp = tempfile.mkdtemp(prefix="rlfj_hostile_")
 MARK = os.path.join(tmp, "INJECTED")
 
@@ -117,8 +129,9 @@ def run(kind, args, file, key, expect_refusal=True):
     if os.path.exists(MARK):
         os.remove(MARK)
     try:
-        p = subprocess.run([RLFJ] + args, capture_output=True, timeout=TIMEOUT, cwd=ROOT)
+        p = subprocess.run([RLFJ] + args, capture_output=True, timeout=TIMEOUT, cwd=ROOT, preexec_fn=limits)
     except subprocess.TimeoutExpired:
+        record(kind, "inputs")
         record(kind, "hang")
         print("HANG", kind, args)
         return None
@@ -126,17 +139,18 @@ def run(kind, args, file, key, expect_refusal=True):
     if os.path.exists(MARK):
         record(kind, "injection")
         print("INJECTION", kind, args)
+    record(kind, "inputs")
     if p.returncode < 0:
         record(kind, "crash")
         print("CRASH", kind, args, err[:300])
         return p
-    record(kind, "inputs")
     located = re.search(re.escape(file) + r":([1-9][0-9]*): ", err) is not None
     keyed = key is None or re.search(r"'" + re.escape(key) + r"([.\[][^']*)?':", err) is not None
     if p.returncode == 2 and located and keyed:
         record(kind, "clear error")
     elif p.returncode == 0:
         record(kind, "accepted")
+        print("ACCEPTED", kind, args[:2])
     else:
         record(kind, "other refusal")
         print("UNCLEAR", kind, p.returncode, args[:3], err.strip()[:300])
@@ -163,88 +177,105 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(RLFJ), "..", ".."))
 if not os.path.exists(os.path.join(ROOT, "scenarios")):
     ROOT = os.getcwd()
 
-# A good run to protect: every refused `simulate --force` must leave it whole.
-good = write("good.yaml", SCEN)
-keep = os.path.join(tmp, "keep")
-subprocess.run([RLFJ, "simulate", good, "-o", keep, "--no-plots"], capture_output=True, cwd=ROOT)
-keep_hash = tree_hash(keep)
+# The corpus, with this binary.
+for row in open(os.path.join(REPO, "tests", "data", "bad", "EXPECTED.tsv")):
+    if row.startswith("#") or not row.strip():
+        continue
+    file, command, code, key = row.rstrip("\n").split("\t")
+    path = os.path.join(REPO, "tests", "data", "bad", file)
+    out = tempfile.mkdtemp(dir=tmp)
+    args = command.replace("{file}", path).replace("{out}", out).split()
+    run("corpus " + file.split("/")[0], args, path, None if key == "-" else key)
+    shutil.rmtree(out, ignore_errors=True)
 
-n = 0
-for key, old, new in SCEN_KEYS:
-    for v in BAD_VALUES:
-        n += 1
-        f = write("s%d.yaml" % n, SCEN.replace(old, new.format(v=v), 1))
-        p = run("scenario numbers", ["simulate", f, "-o", keep, "--force", "--no-plots"], f, key)
-        if p is not None and p.returncode != 0 and tree_hash(keep) != keep_hash:
-            record("scenario numbers", "output lost")
-            print("LOST", f)
-            subprocess.run([RLFJ, "simulate", good, "-o", keep, "--force", "--no-plots"], capture_output=True, cwd=ROOT)
-            keep_hash = tree_hash(keep)
-        elif p is not None and p.returncode == 0:  # accepted: the folder is the new run now
-            subprocess.run([RLFJ, "simulate", good, "-o", keep, "--force", "--no-plots"], capture_output=True, cwd=ROOT)
-            keep_hash = tree_hash(keep)
+def campaign():
+    n = 0
+    # A good run to protect: every refused `simulate --force` must leave it whole.
+    good = write("good.yaml", SCEN)
+    keep = os.path.join(tmp, "keep")
+    subprocess.run([RLFJ, "simulate", good, "-o", keep, "--no-plots"], capture_output=True, cwd=ROOT)
+    keep_hash = tree_hash(keep)
 
-# Strings that reach plots (plots on), summary.md and meta.json.
-names = ["x\n!touch %s" % MARK, "x\r!touch %s" % MARK, "x\x0b!touch %s" % MARK, "x\x0c!touch %s" % MARK,
-         "`touch %s`" % MARK, "x'\nsystem \"touch %s\"\n'" % MARK, "x'.system('touch %s').'" % MARK,
-         "@x @y", "x\\'\n!touch %s" % MARK, "\u2028!touch %s" % MARK, "x\x1b]0;title\x07", "x" * 5000]
-for i, name in enumerate(names):
-    import json
-    text = SCEN.replace("name: hostile", "name: " + json.dumps(name), 1).replace("plots: false", "plots: true")
-    f = write("n%d.yaml" % i, text)
-    out = os.path.join(tmp, "nrun%d" % i)
-    p = run("plot strings", ["simulate", f, "-o", out], f, "name")
-    # Accepted names must not have run anything either (checked in run()).
-for i, name in enumerate(names[:6]):
-    text = SCEN.replace("name: hostile", "name: ok\ndescription: " + json.dumps(name), 1)
-    f = write("dd%d.yaml" % i, text)
-    run("plot strings", ["simulate", f, "-o", os.path.join(tmp, "ddrun%d" % i), "--no-plots"], f, "description")
+    for key, old, new in SCEN_KEYS:
+        for v in BAD_VALUES:
+            n += 1
+            f = write("s%d.yaml" % n, SCEN.replace(old, new.format(v=v), 1))
+            p = run("scenario numbers", ["simulate", f, "-o", keep, "--force", "--no-plots"], f, key)
+            if p is not None and p.returncode != 0 and tree_hash(keep) != keep_hash:
+                record("scenario numbers", "output lost")
+                print("LOST", f)
+                subprocess.run([RLFJ, "simulate", good, "-o", keep, "--force", "--no-plots"], capture_output=True, cwd=ROOT)
+                keep_hash = tree_hash(keep)
+            elif p is not None and p.returncode == 0:  # accepted: the folder is the new run now
+                subprocess.run([RLFJ, "simulate", good, "-o", keep, "--force", "--no-plots"], capture_output=True, cwd=ROOT)
+                keep_hash = tree_hash(keep)
 
-# Descriptions: constants and expressions; a good generated folder to protect.
-gen = os.path.join(tmp, "gen")
-subprocess.run([RLFJ, "codegen", write("d_good.yaml", DESC), "-o", gen], capture_output=True, cwd=ROOT)
-gen_hash = tree_hash(gen)
-for key, old, new in DESC_KEYS:
-    for v in BAD_VALUES:
-        n += 1
-        f = write("d%d.yaml" % n, DESC.replace(old, new.format(v=v), 1))
-        p = run("description numbers", ["codegen", f, "-o", gen, "--force"], f, key)
-        if p is not None and p.returncode != 0 and tree_hash(gen) != gen_hash:
-            record("description numbers", "output lost")
-            print("LOST", f)
-        if p is not None and p.returncode == 0:
-            subprocess.run([RLFJ, "codegen", os.path.join(tmp, "d_good.yaml"), "-o", gen, "--force"], capture_output=True, cwd=ROOT)
-            gen_hash = tree_hash(gen)
-for i, e in enumerate(EXPRS):
-    f = write("e%d.yaml" % i, DESC.replace('- ["I1"]', "- [" + json.dumps(e) + "]", 1))
-    run("description expressions", ["codegen", f, "-o", os.path.join(tmp, "egen%d" % i)], f, "mass_matrix[0][0]")
-for i, j in enumerate(["li\"nk", "li\nnk", "int", "a b", "__x", "x" * 100, "ü", "link;system", "0a", "operator"]):
-    f = write("j%d.yaml" % i, DESC.replace("joints: [link]", "joints: [" + json.dumps(j) + "]", 1))
-    run("description names", ["codegen", f, "-o", os.path.join(tmp, "jgen%d" % i)], f, "joints[0]")
+    # Strings that reach plots (plots on), summary.md and meta.json.
+    names = ["x\n!touch %s" % MARK, "x\r!touch %s" % MARK, "x\x0b!touch %s" % MARK, "x\x0c!touch %s" % MARK,
+             "`touch %s`" % MARK, "x'\nsystem \"touch %s\"\n'" % MARK, "x'.system('touch %s').'" % MARK,
+             "@x @y", "x\\'\n!touch %s" % MARK, "\u2028!touch %s" % MARK, "x\x1b]0;title\x07", "x" * 5000]
+    for i, name in enumerate(names):
+        import json
+        text = SCEN.replace("name: hostile", "name: " + json.dumps(name), 1).replace("plots: false", "plots: true")
+        f = write("n%d.yaml" % i, text)
+        out = os.path.join(tmp, "nrun%d" % i)
+        p = run("plot strings", ["simulate", f, "-o", out], f, "name")
+        # Accepted names must not have run anything either (checked in run()).
+    for i, name in enumerate(names[:6]):
+        text = SCEN.replace("name: hostile", "name: ok\ndescription: " + json.dumps(name), 1)
+        f = write("dd%d.yaml" % i, text)
+        run("plot strings", ["simulate", f, "-o", os.path.join(tmp, "ddrun%d" % i), "--no-plots"], f, "description")
 
-# Eval points.
-for key, old, new in POINT_KEYS:
-    for v in POINT_VALUES:
-        n += 1
-        f = write("p%d.json" % n, POINT.replace(old, new.format(v=v), 1))
-        run("eval points", ["eval", "imi2", f], f, key)
+    # Descriptions: constants and expressions; a good generated folder to protect.
+    gen = os.path.join(tmp, "gen")
+    subprocess.run([RLFJ, "codegen", write("d_good.yaml", DESC), "-o", gen], capture_output=True, cwd=ROOT)
+    gen_hash = tree_hash(gen)
+    for key, old, new in DESC_KEYS:
+        for v in BAD_VALUES:
+            n += 1
+            f = write("d%d.yaml" % n, DESC.replace(old, new.format(v=v), 1))
+            p = run("description numbers", ["codegen", f, "-o", gen, "--force"], f, key)
+            if p is not None and p.returncode != 0 and tree_hash(gen) != gen_hash:
+                record("description numbers", "output lost")
+                print("LOST", f)
+            if p is not None and p.returncode == 0:
+                subprocess.run([RLFJ, "codegen", os.path.join(tmp, "d_good.yaml"), "-o", gen, "--force"], capture_output=True, cwd=ROOT)
+                gen_hash = tree_hash(gen)
+    for i, e in enumerate(EXPRS):
+        f = write("e%d.yaml" % i, DESC.replace('- ["I1"]', "- [" + json.dumps(e) + "]", 1))
+        run("description expressions", ["codegen", f, "-o", os.path.join(tmp, "egen%d" % i)], f, "mass_matrix[0][0]")
+    for i, j in enumerate(["li\"nk", "li\nnk", "int", "a b", "__x", "x" * 100, "ü", "link;system", "0a", "operator"]):
+        f = write("j%d.yaml" % i, DESC.replace("joints: [link]", "joints: [" + json.dumps(j) + "]", 1))
+        run("description names", ["codegen", f, "-o", os.path.join(tmp, "jgen%d" % i)], f, "joints[0]")
 
-# Logs.
-def log_text(edit):
-    lines = ["t,q1,q2,q_m1,q_m2,u1,u2"] + ["%.3f,%g,%g,%g,%g,1,-1" % (k * 0.001, 0.1 * k, -0.1 * k, 0.11 * k, -0.09 * k) for k in range(60)]
-    edit(lines)
-    return "\n".join(lines) + "\n"
-col_keys = ["t", "q1", "q2", "q_m1", "q_m2", "u1", "u2"]
-for c in range(7):
-    for v in ["inf", "-inf", "nan", "1e400", "1e-400", "abc", "", "0x10", "1,2", "\xff"]:
-        n += 1
-        def edit(lines, c=c, v=v):
-            f = lines[20].split(",")
-            f[c] = v
-            lines[20] = ",".join(f)
-        f = write("l%d.csv" % n, log_text(edit).encode("latin-1"))
-        key = col_keys[c] if v not in ("1,2",) else None
-        run("logs", ["identify", f, "--robot", "imi2", "-o", os.path.join(tmp, "id%d" % n)], f, key)
+    # Eval points.
+    for key, old, new in POINT_KEYS:
+        for v in POINT_VALUES:
+            n += 1
+            f = write("p%d.json" % n, POINT.replace(old, new.format(v=v), 1))
+            run("eval points", ["eval", "imi2", f], f, key)
+
+    # Logs.
+    def log_text(edit):
+        lines = ["t,q1,q2,q_m1,q_m2,u1,u2"] + ["%.3f,%g,%g,%g,%g,1,-1" % (k * 0.001, 0.1 * k, -0.1 * k, 0.11 * k, -0.09 * k) for k in range(60)]
+        edit(lines)
+        return "\n".join(lines) + "\n"
+    col_keys = ["t", "q1", "q2", "q_m1", "q_m2", "u1", "u2"]
+    for c in range(7):
+        for v in ["inf", "-inf", "nan", "1e400", "1e-400", "abc", "", "0x10", "1,2", "\xff"]:
+            n += 1
+            def edit(lines, c=c, v=v):
+                f = lines[20].split(",")
+                f[c] = v
+                lines[20] = ",".join(f)
+            f = write("l%d.csv" % n, log_text(edit).encode("latin-1"))
+            key = col_keys[c] if v not in ("1,2",) else None
+            run("logs", ["identify", f, "--robot", "imi2", "-o", os.path.join(tmp, "id%d" % n)], f, key)
+
+
+
+if not CORPUS_ONLY:
+    campaign()
 
 print()
 cols = ["inputs", "clear error", "other refusal", "accepted", "crash", "hang", "injection", "output lost"]

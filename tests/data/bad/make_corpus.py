@@ -193,6 +193,10 @@ add("scenarios", "deep_nesting.yaml", SCEN + "x: " + "[" * 200 + "]" * 200 + "\n
 add("scenarios", "alias_bomb.yaml", SCEN + "".join("b%d: &b%d [%s]\n" % (i, i, ", ".join(["*b%d" % (i - 1)] * 10) if i else "x") for i in range(9)), "-")
 add("scenarios", "missing_robot.yaml", SCEN.replace("robot: imi2\n", ""), "robot")
 add("scenarios", "malformed.yaml", s("duration: 1", "duration: [1"), "-")
+PSFB_SCEN = GAINS + "trajectory: {type: smooth_start_envelope}\nduration: 1\n"
+add("scenarios", "psfb_gain_inf.yaml", PSFB_SCEN.replace("alpha1: 1.7", "alpha1: .inf"), "controller.gains.alpha1")
+add("scenarios", "psfb_gain_hex.yaml", PSFB_SCEN.replace("k_f2: 5", "k_f2: 0x10"), "controller.gains.k_f2")
+add("scenarios", "psfb_gain_overflow.yaml", PSFB_SCEN.replace("Psi: [1.3, 1.85]", "Psi: [1.3, 1e999]"), "controller.gains.Psi")
 # --- gains (verify gains reads robot and controller.gains)
 g = lambda a, b: GAINS.replace(a, b, 1)
 add("gains", "duplicate_gain.yaml", g("    alpha1: 1.7\n", "    alpha1: 1.7\n    alpha1: 2\n"), "controller.gains.alpha1")
