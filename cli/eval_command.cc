@@ -33,6 +33,8 @@ struct Where {
 std::vector<double> Numbers(const Json& v, const Where& w, const std::string& key, size_t size) {
   std::vector<double> out;
   if (v.is_number()) out.assign(size ? size : 1, v.get<double>());
+  else if (v.is_array() && v.empty())
+    w.Fail(key, "expected a number or a non-empty list of numbers");
   else if (v.is_array())
     for (const auto& x : v) {
       if (!x.is_number()) w.Fail(key, "expected numbers");

@@ -188,6 +188,7 @@ TEST(ParserFuzz, Descriptions) {
          WriteFile(f, text);
          LoadDescription(f.string());
        });
+  fs::remove_all(f.parent_path());
 }
 
 TEST(ParserFuzz, Scenarios) {
@@ -202,6 +203,7 @@ TEST(ParserFuzz, ScenarioGains) {
          WriteFile(f, text);
          cli::ReadScenarioGains(f.string());
        });
+  fs::remove_all(f.parent_path());
 }
 
 TEST(ParserFuzz, EvalPoints) {
