@@ -279,5 +279,23 @@ TEST(ScenarioStrings, NameIsOneLine) {
   EXPECT_EQ(s.line(), 5);
 }
 
+// The bounds are far outside any real experiment: every shipped scenario and
+// description still loads.
+TEST(ShippedInputs, AllLoadUnderTheBounds) {
+  int scenarios = 0, descriptions = 0;
+  for (const auto& e : fs::directory_iterator("scenarios"))
+    if (e.path().extension() == ".yaml") {
+      EXPECT_NO_THROW(LoadScenario(e.path().string())) << e.path();
+      ++scenarios;
+    }
+  for (const auto& e : fs::directory_iterator("robots"))
+    if (e.path().extension() == ".yaml") {
+      EXPECT_NO_THROW(LoadDescription(e.path().string())) << e.path();
+      ++descriptions;
+    }
+  EXPECT_GE(scenarios, 10);
+  EXPECT_GE(descriptions, 5);
+}
+
 }  // namespace
 }  // namespace rlfj
