@@ -27,7 +27,7 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 
-set_property(TARGET rlfj_core rlfj_robots rlfj_runtime PROPERTY POSITION_INDEPENDENT_CODE ON)
+set_property(TARGET rlfj_core rlfj_robots rlfj_robot_modules rlfj_runtime PROPERTY POSITION_INDEPENDENT_CODE ON)
 # rlfj.eval is `rlfj eval` (cli/eval_command.cc, compiled in here rather than
 # linking rlfj_cli, which would pull in codegen and verify).
 pybind11_add_module(rlfj_python rlfj_module.cc ${RLFJ_SOURCE_ROOT}/cli/eval_command.cc)

@@ -98,6 +98,7 @@ struct Scenario {
   double steady_state_window = 10;  // s, for the Table I "maximum steady-state" figures
   bool plots = true;
   double max_log_bytes = ScenarioLimits::kDefaultLogBytesCap;  // the estimated log.csv may not exceed it
+  AccuracyOptions accuracy;  // the run's own error estimate (runtime/accuracy.h)
 };
 
 // Reads and checks a scenario. Throws InputError naming the file, the line
