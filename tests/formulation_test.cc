@@ -12,7 +12,7 @@
 
 #include "codegen/description.h"
 #include "codegen/model.h"
-#include "codegen/uniform.h"
+#include "core/uniform.h"
 
 namespace rlfj {
 namespace {

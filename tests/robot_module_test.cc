@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "codegen/uniform.h"
+#include "core/uniform.h"
 #include "runtime/robot_model.h"
 #include "runtime/robot_module.h"
 #include "runtime/robot_registry.h"
