@@ -76,7 +76,11 @@ struct Pending {
 
 // Named after the scenario (RLFJ_EXPORT_CASE), so that the four executables' tests differ.
 TEST(ExportEquivalence, RLFJ_EXPORT_CASE) {
-  const Scenario s = LoadScenario(RLFJ_EXPORT_SCENARIO);
+  Scenario s = LoadScenario(RLFJ_EXPORT_SCENARIO);
+  // The diverging scenarios are here for the controller's own failure (the
+  // tanh filter leaving its domain, a status code of step): the divergence
+  // guard, which would stop them a few samples earlier, is lifted.
+  s.options.stop_when.max_abs_u = s.options.stop_when.max_abs_error = 1e300;
   ASSERT_EQ(s.options.mode, SimulationMode::kSampledData);
   ASSERT_EQ(s.options.discretisation, ControllerDiscretisation::kForwardEuler);
   const auto* runtime = dynamic_cast<const GeneratedController*>(s.controller.get());

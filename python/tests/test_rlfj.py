@@ -134,4 +134,5 @@ def test_bad_point_raises_input_error_with_the_cli_message():
     os.unlink(path)
     assert cli.returncode == 2
     # The same message, with the file named as given (a path for the CLI).
-    assert cli.stderr.strip() == "rlfj: error: " + str(e.value).replace("<point>", path)
+    # (its last line: the CLI first says which robot it loaded)
+    assert cli.stderr.strip().splitlines()[-1] == "rlfj: error: " + str(e.value).replace("<point>", path)
