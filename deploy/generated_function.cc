@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/identifier.h"
+
 namespace rlfj::deploy {
 namespace {
 
@@ -175,20 +177,10 @@ std::string RetargetGeneratedFunction(std::string_view header, const FunctionRet
 }
 
 bool IsPortableIdentifier(std::string_view s) {
-  static const std::set<std::string_view> kKeywords = {
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
-      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
-      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
-      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
-      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
-      "requires", "restrict", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast",
-      "struct", "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid",
-      "typename", "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
-      "_Bool", "_Complex", "_Imaginary", "_Alignas", "_Alignof", "_Atomic", "_Generic", "_Noreturn",
-      "_Static_assert", "_Thread_local"};
+  // The export is also a C header: C++'s keywords (core/identifier.h) and C's
+  // `restrict` (C's other keywords begin with '_', refused below).
   if (s.empty() || !IsIdentStart(s[0]) || s[0] == '_' || !std::all_of(s.begin(), s.end(), IsIdentChar)) return false;
-  return s.find("__") == std::string_view::npos && !kKeywords.count(s);
+  return s.find("__") == std::string_view::npos && !IsCppKeyword(s) && s != "restrict";
 }
 
 }  // namespace rlfj::deploy
