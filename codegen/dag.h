@@ -13,7 +13,7 @@ namespace rlfj {
 // Straight-line symbolic program: every intermediate is a named node whose
 // definition refers only to inputs and earlier nodes. Derivatives are taken
 // node by node (forward mode), so expressions never swell into one tree, and
-// the DAG is emitted as it stands (DESIGN.md, "How to derive without
+// the DAG is emitted as it stands (docs/design.md, "How to derive without
 // expression swell").
 //
 // Node creation order is a function of the calls made, never of GiNaC's

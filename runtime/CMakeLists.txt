@@ -49,7 +49,7 @@ ${calls}  return v;
 }  // namespace rlfj::registry
 ")
 # Large generated headers: -O2 compiles several times faster than -O3 at the
-# same speed (DESIGN.md); -g0 because debug information for straight-line
+# same speed (docs/design.md); -g0 because debug information for straight-line
 # code of thousands of temporaries costs minutes (variable tracking) and
 # shows nothing useful.
 set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O2;-g0")

@@ -53,7 +53,7 @@ TEST(Linearisation, ContainsTheFilterModesAndTheUnstableModeOfTheIndependentStud
   int found = 0;
   for (const auto& l : lin.eigenvalues) found += std::abs(l - filter) < 1e-6;
   EXPECT_GE(found, 2);
-  // DESIGN.md: an independent implementation found a mode near 1.8 ± 20.3j rad/s.
+  // docs/design.md: an independent implementation found a mode near 1.8 ± 20.3j rad/s.
   bool unstable_near = false;
   for (const auto& l : lin.eigenvalues) unstable_near |= std::abs(l - std::complex<double>(1.8, 20.3)) < 0.1;
   EXPECT_TRUE(unstable_near);
