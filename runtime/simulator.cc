@@ -17,6 +17,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/complex_step.h"
 #include "runtime/feedforward.h"
 
 namespace rlfj {
@@ -27,10 +28,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-// Complex-step size: the derivative is Im f(x + ih)/h with no subtraction, so
-// h can be far below rounding; 1e-50 keeps products of two perturbations
-// (h² = 1e-100) far from underflow.
-constexpr double kComplexStep = 1e-50;
 
 // The closed-loop vector field that CVODE integrates. State X = (x_plant,
 // x_c) when the controller state is integrated with the plant, X = x_plant

@@ -11,6 +11,7 @@
 
 #include "codegen/description.h"
 #include "codegen/model.h"
+#include "core/complex_step.h"
 #include "core/uniform.h"
 #include "generated/imi2/model.hpp"
 #include "runtime/robot_model.h"
@@ -154,7 +155,7 @@ TEST(Emitter, GeneratedCodeCompilesForJetAndComplex) {
   const double q0[2] = {0.3, -1.1};
   Jet q[2] = {Jet(q0[0], 0), Jet(q0[1], 1)};
   Jet theta[g::kNumParams];
-  std::complex<double> cq[2] = {{q0[0], 0}, {q0[1], 1e-30}}, ctheta[g::kNumParams];
+  std::complex<double> cq[2] = {{q0[0], 0}, {q0[1], kComplexStep}}, ctheta[g::kNumParams];
   for (int j = 0; j < g::kNumParams; ++j) {
     theta[j] = Jet(g::kThetaTrue[j]);
     ctheta[j] = g::kThetaTrue[j];
@@ -163,7 +164,7 @@ TEST(Emitter, GeneratedCodeCompilesForJetAndComplex) {
   std::complex<double> cM[4];
   g::mass_matrix(q, theta, M);
   g::mass_matrix(cq, ctheta, cM);
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(M[i].v[1], cM[i].imag() / 1e-30, 1e-15);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(M[i].v[1], cM[i].imag() / kComplexStep, 1e-15);
   EXPECT_NEAR(M[0].v[1], -0.2 * std::sin(q0[1]), 1e-15);  // ∂M11/∂q2 from the paper's M
 }
 

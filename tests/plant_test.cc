@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "core/complex_step.h"
 #include "runtime/feedforward.h"
 #include "runtime/robot_model.h"
 #include "runtime/trajectory.h"
@@ -69,7 +70,7 @@ TEST(PlantTest, ComplexStepJacobianMatchesCentralDifferences) {
     std::vector<Complex> uc(u.begin(), u.end()), fc(N);
     for (int j = 0; j < N; ++j) {
       std::vector<Complex> xc(x.begin(), x.end());
-      xc[j] += Complex(0, 1e-30);
+      xc[j] += Complex(0, kComplexStep);
       plant.Derivative(xc.data(), uc.data(), fc.data());
       std::vector<double> xp = x, xm = x, fp(N), fm(N);
       // Central differences lose digits to rounding below h ~ 1e-4 here (the
@@ -81,7 +82,7 @@ TEST(PlantTest, ComplexStepJacobianMatchesCentralDifferences) {
       plant.Derivative(xm.data(), u.data(), fm.data());
       for (int i = 0; i < N; ++i) {
         EXPECT_NEAR(fc[i].real(), f0[i], 1e-12 * (1 + std::abs(f0[i])));
-        const double fd = (fp[i] - fm[i]) / (2 * h), cs = fc[i].imag() / 1e-30;
+        const double fd = (fp[i] - fm[i]) / (2 * h), cs = fc[i].imag() / kComplexStep;
         EXPECT_NEAR(cs, fd, 1e-5 * (1 + std::abs(fd))) << "d f" << i << "/d x" << j;
       }
     }
@@ -133,7 +134,7 @@ TEST(FeedforwardTest, TorqueDerivativesMatchComplexStepInTime) {
   const RobotModel& robot = FindRobot("imi2");
   const FlexibleJointFeedforward ff(robot, TrueParameters(robot));
   const SmoothStartChirp trajectory({{1.0, 1.0}, {2.5, 2.5}, {0.01, 0.01}});
-  const double h = 1e-30;
+  const double h = kComplexStep;
   for (double t : {0.9, 3.1, 7.3}) {
     MotorFeedforward<double> m;
     ff.Evaluate(trajectory.At(t), &m);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/complex_step.h"
 #include "core/input_error.h"
 
 namespace rlfj {
@@ -115,7 +116,7 @@ TEST(TimeExpression, ComplexEvaluationIsTheHolomorphicExtension) {
   // Im f^(k)(t + ih)/h = f^(k+1)(t) for h far below rounding.
   for (const Case& c : Cases()) {
     const TimeExpression f({c.text, "s.yaml", 1, "q_d[0]"});
-    const double t = 1.3, h = 1e-30;
+    const double t = 1.3, h = kComplexStep;
     const auto real = f.Evaluate(t);
     const auto moved = f.Evaluate(std::complex<double>(t, h));
     for (int k = 0; k < 4; ++k)

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/complex_step.h"
 #include "core/input_error.h"
 
 namespace rlfj {
@@ -58,7 +59,7 @@ TEST(TrajectoryTest, EachDerivativeMatchesComplexStepAndCentralDifferences) {
     for (double t : kTimes) {
       const TrajectoryJet<double> jet = c.trajectory->At(t);
       TrajectoryJet<Complex> jet_c;
-      const double h = 1e-30;
+      const double h = kComplexStep;
       c.trajectory->Evaluate(Complex(t, h), &jet_c);
       const double dt = 1e-5;
       const TrajectoryJet<double> plus = c.trajectory->At(t + dt), minus = c.trajectory->At(t - dt);

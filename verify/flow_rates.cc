@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "core/block_names.h"
+#include "core/complex_step.h"
 
 namespace rlfj {
 namespace {
 
 using Cplx = std::complex<double>;
-constexpr double kComplexStep = 1e-30;
 
 FlowState Shifted(const ClosedLoopPoint& pt, const ClosedLoopEval<double>& ev, Cplx h) {
   const size_t n = pt.q.size();

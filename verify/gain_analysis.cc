@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 #include <stdexcept>
 
+#include "core/complex_step.h"
 #include "runtime/plant.h"
 #include "verify/closed_loop.h"
 #include "verify/eigenvalues.h"
@@ -132,7 +133,7 @@ Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at
   Linearisation lin;
   lin.size = N;
   for (double v : f0) lin.equilibrium_residual = std::max(lin.equilibrium_residual, std::abs(v));
-  const double h = 1e-30;
+  const double h = kComplexStep;
   const std::vector<Cplx> cjet(jet.begin(), jet.end()), cg(at.gains.begin(), at.gains.end());
   Eigen::MatrixXd A(N, N);
   for (int j = 0; j < N; ++j) {
@@ -171,7 +172,7 @@ SampledLinearisation LineariseSampledData(const RobotModel& r, const ClosedLoopP
                                           Discretisation scheme) {
   const GeneratedControllerInfo& info = r.Controller(at.kind);
   const int n = r.dof, ns = info.num_states, np = 4 * n;
-  const double T = 1.0 / sample_rate, h = 1e-30;
+  const double T = 1.0 / sample_rate, h = kComplexStep;
   const std::vector<Cplx> jet(at.jet.begin(), at.jet.begin() + 5 * n), g(at.gains.begin(), at.gains.end());
   std::vector<double> Xp;
   for (const auto* v : {&at.q, &at.q_dot, &at.q_m, &at.q_m_dot}) Xp.insert(Xp.end(), v->begin(), v->end());

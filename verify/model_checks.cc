@@ -5,6 +5,7 @@
 #include <complex>
 #include <fmt/core.h>
 
+#include "core/complex_step.h"
 #include "core/uniform.h"
 
 namespace rlfj {
@@ -16,7 +17,6 @@ using Cplx = std::complex<double>;
 using CVec = Eigen::VectorXcd;
 using CMat = Eigen::MatrixXcd;
 
-constexpr double kComplexStep = 1e-30;
 
 // Relative difference, scaled by the larger of the two (0 when both vanish).
 double Rel(const Mat& a, const Mat& b) {

@@ -4,6 +4,7 @@
 #include <complex>
 #include <stdexcept>
 
+#include "core/complex_step.h"
 #include "runtime/generated_controller.h"
 #include "runtime/scenario.h"
 #include "runtime/simulator.h"
@@ -62,7 +63,7 @@ std::vector<ClosedLoopPoint> PointsAlongScenario(const std::string& path, int co
       p.q_m_dot.push_back(row[log.Column("q_mdot" + j)]);
     }
     for (const auto& name : generated->info().state_names) p.x.push_back(row[log.Column(name)]);
-    const double t = row[log.Column("t")], h = 1e-30;
+    const double t = row[log.Column("t")], h = kComplexStep;
     const TrajectoryJet<double> jet = s.trajectory->At(t);
     TrajectoryJet<std::complex<double>> cjet;
     s.trajectory->Evaluate(std::complex<double>(t, h), &cjet);
