@@ -38,6 +38,8 @@ AccuracyOptions ReadAccuracyOptions(const YamlField& f, double t0, double t_fina
   if (const YamlField t = f["tighten"]; t.present()) {
     o.tighten = t.AsDouble();
     if (!(o.tighten > 1)) t.Fail("must be greater than 1 (the reference run's tolerances are divided by it)");
+    if (o.tighten > kMaxTighten)
+      t.Fail(fmt::format("must be at most {:g} (beyond it the reference tolerances pass double's rounding)", kMaxTighten));
   }
   if (f["output_at_steps"].present()) o.output_at_steps = f["output_at_steps"].AsBool();
   return o;
