@@ -65,6 +65,15 @@ BENCHMARK_CAPTURE(BM_PlantRhs, spong1, "spong1");
 BENCHMARK_CAPTURE(BM_PsfbDerivative, planar3, "planar3");
 BENCHMARK_CAPTURE(BM_OfbDerivative, planar3, "planar3");
 BENCHMARK_CAPTURE(BM_PlantRhs, planar3, "planar3");
+BENCHMARK_CAPTURE(BM_PsfbDerivative, puma560, "puma560");
+BENCHMARK_CAPTURE(BM_OfbDerivative, puma560, "puma560");
+BENCHMARK_CAPTURE(BM_PlantRhs, puma560, "puma560");
+BENCHMARK_CAPTURE(BM_PsfbDerivative, ur5e, "ur5e");
+BENCHMARK_CAPTURE(BM_OfbDerivative, ur5e, "ur5e");
+BENCHMARK_CAPTURE(BM_PlantRhs, ur5e, "ur5e");
+BENCHMARK_CAPTURE(BM_PsfbDerivative, panda, "panda");
+BENCHMARK_CAPTURE(BM_OfbDerivative, panda, "panda");
+BENCHMARK_CAPTURE(BM_PlantRhs, panda, "panda");
 
 }  // namespace
 }  // namespace rlfj

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 #include <iostream>
 #include <memory>
 
@@ -18,7 +19,8 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
     std::string scenario, out, scheme = "euler";
     double rate = 2500, max_factor = 10, along = 0;
     int evaluations = 4000;
-    bool force = false;
+    bool force = false, sampled_only = false;
+    std::vector<double> q_d0;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("tune", "search PSFB or OFB gains that make the sampled-data loop stable at rest");
@@ -32,6 +34,9 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   cmd->add_flag("--force", o->force, "overwrite OUT");
   cmd->add_option("--along", o->along,
                   "instead: score each candidate by simulating the scenario itself over this horizon (s)");
+  cmd->add_option("--at", o->q_d0, "configuration held at rest (default: the scenario's q_d at t0)");
+  cmd->add_flag("--sampled-only", o->sampled_only,
+                "objective: the sampled loop's radius only (default: also the continuous loop's rightmost mode)");
   cmd->add_option("--evaluations", o->evaluations, "at most this many candidates")->check(CLI::PositiveNumber);
   return [o, cmd]() -> int {
     if (!*cmd) return -1;
@@ -47,9 +52,13 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
                  : o->scheme == "backward" ? Discretisation::kBackwardEuler
                                            : Discretisation::kForwardEuler;
     opt.max_evaluations = o->evaluations;
+    opt.continuous_too = !o->sampled_only;
+    const std::vector<double> q_d0 = o->q_d0.empty() ? ScenarioRestConfiguration(o->scenario) : o->q_d0;
+    if (static_cast<int>(q_d0.size()) != sg.robot->dof)
+      throw InputError("--at", 0, "", "expected " + std::to_string(sg.robot->dof) + " values");
     if (o->along > 0) {
       if (sg.kind != "psfb") throw std::runtime_error(o->scenario + ": --along is implemented for psfb and emk");
-      const AlongResult a = TuneGainsAlong(o->scenario, sg.gains, o->along, opt);
+      const AlongResult a = TuneGainsAlong(o->scenario, sg.gains, o->along, q_d0, opt);
       std::string text = fmt::format(
           "rlfj tune --along {}: {} candidates simulated over {} s of {}; score {:.6g} -> {:.6g} ({})\n"
           "  (score: a run failing at t_f scores 1000 + (horizon end - t_f); a surviving one its max |e| in rad\n"
@@ -60,18 +69,20 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
       std::cout << text;
       return a.survived ? 0 : 1;
     }
-    const TuningResult t = TuneGains(*sg.robot, sg.gains, std::vector<double>(sg.robot->dof, 0.0), opt);
+    const TuningResult t = TuneGains(*sg.robot, sg.gains, q_d0, opt);
 
     const std::string tuned = TunedScenarioYaml(o->scenario, t.gains, o->rate);
     std::string header = fmt::format(
         "# Written by: rlfj tune {} -o {} --rate {} --scheme {} --max-factor {}\n"
-        "# Objective: spectral radius of the sampled-data loop ({} Hz, {} controller step) linearised\n"
-        "#   at rest, neutral adaptation modes excluded (verify/gain_tuning.h).\n"
+        "# Objective: spectral radius of the sampled-data loop ({} Hz, {} controller step){} linearised\n"
+        "#   at rest at q_d0 = [{}] (the held equilibrium), neutral adaptation modes excluded\n"
+        "#   (verify/gain_tuning.h).\n"
         "# Constraints: each tuned gain within [g0/{}, g0*{}] of {}; adaptation gains untouched.\n"
         "# Method: deterministic compass search on log(g/g0), steps x2 halved to x1.01; {} evaluations.\n"
         "# Result: spectral radius {:.9f} -> {:.9f} +- {:.2g}{}; continuous rightmost mode {:.4g}{:+.4g}j rad/s,\n"
         "#   fastest |lambda| {:.4g} 1/s. Changes:\n",
         o->scenario, o->out, o->rate, o->scheme, o->max_factor, o->rate, DiscretisationName(opt.scheme),
+        opt.continuous_too ? " and the continuous loop's exp(T Re lambda)" : "", fmt::join(q_d0, ", "),
         o->max_factor, o->max_factor, o->scenario, t.evaluations, t.start_radius, t.radius,
         t.sampled.spectral_radius_error,
         t.sampled.verdict_uncertain ? " (UNCERTAIN: 1 is within the bound)" : "", t.continuous.rightmost.real(), t.continuous.rightmost.imag(), t.continuous.fastest);

@@ -48,7 +48,7 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
   auto* gains = verify->add_subcommand(
       "gains", "the sufficient gain condition (79) and the eigenvalues of the linearised closed loop at rest");
   gains->add_option("scenario", o->gains_file, "scenario (or any YAML with robot and controller.gains)")->required();
-  gains->add_option("--at", o->q_d0, "desired position to rest at (default: zeros)");
+  gains->add_option("--at", o->q_d0, "configuration held at rest (default: the scenario's q_d at t0)");
   gains->add_option("--rate", o->rates, "sample rates for the sampled-data check, Hz (default 2500)");
 
   auto* lyapunov = verify->add_subcommand(
@@ -71,7 +71,7 @@ std::function<int()> AddVerifyCommand(CLI::App& app) {
       const RobotModel* robot = sg.robot;
       const std::vector<double>& packed = sg.packed;
       std::vector<double> q_d0 = o->q_d0;
-      if (q_d0.empty()) q_d0.assign(robot->dof, 0.0);
+      if (q_d0.empty()) q_d0 = ScenarioRestConfiguration(o->gains_file);
       if (static_cast<int>(q_d0.size()) != robot->dof)
         throw InputError("--at", 0, "", "expected " + std::to_string(robot->dof) + " values");
       const GainAnalysis a =

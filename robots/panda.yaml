@@ -10,8 +10,6 @@
 # K_m of 7000 N m/rad (joints 1-4) and 2500 N m/rad (5-7); link-side viscous
 # friction (Gaz et al. identify a sigmoidal friction model, which rlfj's
 # viscous F_d does not represent).
-#
-# Model only: no controllers (7-DOF PSFB/OFB derivation is not yet tractable).
 name: panda
 description: Franka Emika Panda (URDF from Franka's DH and Gaz et al. 2019 inertials), assumed harmonic-drive flexibility
 form: urdf
@@ -20,6 +18,7 @@ base_link: panda_link0
 tip_link: panda_link8
 gravity: [0, 0, -9.81]
 friction: [0.5, 0.5, 0.5, 0.5, 0.2, 0.2, 0.2]   # assumed (N m s/rad)
+controllers: [psfb, ofb]
 actuators:
   J: [0.6, 0.6, 0.6, 0.6, 0.2, 0.2, 0.2]              # assumed: 6e-5*100^2, 2e-5*100^2 (kg m^2)
   B: [3, 3, 3, 3, 1, 1, 1]                             # assumed (N m s/rad)

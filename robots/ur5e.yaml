@@ -9,8 +9,6 @@
 # elbow) and ~ 2e-5 kg m^2 (wrists); motor-side viscous damping B; joint
 # stiffnesses K_m of 1e4 N m/rad (size-3 joints) and 2e3 N m/rad (wrists);
 # link-side viscous friction.
-#
-# Model only: no controllers (6-DOF PSFB/OFB derivation is not yet tractable).
 name: ur5e
 description: Universal Robots UR5e (URDF from UR's published DH and mass data), assumed harmonic-drive flexibility
 form: urdf
@@ -19,6 +17,7 @@ base_link: base_link
 tip_link: tool0
 gravity: [0, 0, -9.81]
 friction: [0.8, 0.8, 0.6, 0.2, 0.2, 0.2]   # assumed (N m s/rad)
+controllers: [psfb, ofb]
 actuators:
   J: [1.02, 1.02, 1.02, 0.204, 0.204, 0.204]     # assumed: 1e-4*101^2, 2e-5*101^2 (kg m^2)
   B: [5, 5, 4, 1, 1, 1]                          # assumed (N m s/rad)

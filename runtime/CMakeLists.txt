@@ -1,58 +1,97 @@
-# Every generated/<robot>/model.hpp becomes one translation unit that registers
-# the robot; a new robot is picked up on the next build (CONFIGURE_DEPENDS).
+# Every generated/<robot>/model.hpp becomes a set of translation units that
+# register the robot; a new robot is picked up on the next build
+# (CONFIGURE_DEPENDS). One unit instantiates the model functions for double,
+# one for std::complex<double>, and one unit per (controller, scalar, function)
+# a controller's function; robot_<robot>.cc assembles the RobotModel from
+# them. The instantiations are the expensive part: split this way they compile
+# in parallel and each stays within the per-unit budget of docs/performance.md
+# (a 7-DOF arm's model and controllers in one unit took minutes).
 file(GLOB RLFJ_GENERATED_MODELS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/generated/*/model.hpp)
 file(GLOB RLFJ_GENERATED_CONTROLLERS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/generated/*/psfb.hpp
      ${RLFJ_SOURCE_ROOT}/generated/*/ofb.hpp)
 set(RLFJ_ROBOT_NAMES "")
 set(RLFJ_ROBOT_SOURCES "")
+set(RLFJ_ROBOT_COMPLEX_SOURCES "")
 set(RLFJ_REGISTRY_DIR ${CMAKE_CURRENT_BINARY_DIR}/registry)
+set(RLFJ_SCALAR_d "double")
+set(RLFJ_SCALAR_c "std::complex<double>")
 foreach(header ${RLFJ_GENERATED_MODELS})
   get_filename_component(dir ${header} DIRECTORY)
   get_filename_component(robot ${dir} NAME)
   list(APPEND RLFJ_ROBOT_NAMES ${robot})
-  set(src ${RLFJ_REGISTRY_DIR}/robot_${robot}.cc)
-  set(controller_includes "")
-  set(controller_sets "")
-  foreach(kind psfb ofb)
-    if(EXISTS ${dir}/${kind}.hpp)
-      string(APPEND controller_includes "#include \"generated/${robot}/${kind}.hpp\"\n")
-      string(APPEND controller_sets "  m.${kind} = RLFJ_CONTROLLER_INFO(${robot}, ${kind});\n")
-    endif()
-  endforeach()
-  file(CONFIGURE OUTPUT ${src} CONTENT
+  set(includes "#include \"generated/${robot}/model.hpp\"\n")
+  set(decls "")
+  set(assign "  m.f = ${robot}_model_d();\n  m.c = ${robot}_model_c();\n")
+  foreach(s d c)
+    set(src ${RLFJ_REGISTRY_DIR}/robot_${robot}_model_${s}.cc)
+    file(CONFIGURE OUTPUT ${src} CONTENT
 "#include \"generated/${robot}/model.hpp\"
-${controller_includes}#include \"runtime/robot_model.h\"
+#include \"runtime/robot_model.h\"
 namespace rlfj::registry {
-RobotModel Make_${robot}() {
-  RobotModel m = RLFJ_ROBOT_MODEL(${robot});
-${controller_sets}  return m;
+ModelFunctions<${RLFJ_SCALAR_${s}}> ${robot}_model_${s}() {
+  namespace g = ::rlfj::generated::${robot};
+  return RLFJ_MODEL_FUNCTIONS(g, ${RLFJ_SCALAR_${s}});
+}
+}  // namespace rlfj::registry
+")
+    list(APPEND RLFJ_ROBOT_SOURCES ${src})
+    if(s STREQUAL "c")
+      list(APPEND RLFJ_ROBOT_COMPLEX_SOURCES ${src})
+    endif()
+    string(APPEND decls "ModelFunctions<${RLFJ_SCALAR_${s}}> ${robot}_model_${s}();\n")
+  endforeach()
+  foreach(kind psfb ofb)
+    if(NOT EXISTS ${dir}/${kind}.hpp)
+      continue()
+    endif()
+    string(APPEND includes "#include \"generated/${robot}/${kind}.hpp\"\n")
+    string(APPEND assign "  m.${kind} = RLFJ_CONTROLLER_INFO_DATA(${robot}, ${kind});\n")
+    foreach(s d c)
+      foreach(f derivative intermediates initial_state)
+        set(fn ${robot}_${kind}_${s}_${f})
+        set(src ${RLFJ_REGISTRY_DIR}/robot_${fn}.cc)
+        set(type "decltype(&::rlfj::generated::${robot}::${kind}::${f}<${RLFJ_SCALAR_${s}}>)")
+        file(CONFIGURE OUTPUT ${src} CONTENT
+"#include \"generated/${robot}/${kind}.hpp\"
+namespace rlfj::registry {
+${type} ${fn}() { return &::rlfj::generated::${robot}::${kind}::${f}<${RLFJ_SCALAR_${s}}>; }
+}  // namespace rlfj::registry
+")
+        list(APPEND RLFJ_ROBOT_SOURCES ${src})
+        if(s STREQUAL "c")
+          list(APPEND RLFJ_ROBOT_COMPLEX_SOURCES ${src})
+        endif()
+        string(APPEND decls "${type} ${fn}();\n")
+        if(s STREQUAL "d")
+          string(APPEND assign "  m.${kind}.f.${f} = ${fn}();\n")
+        else()
+          string(APPEND assign "  m.${kind}.c.${f} = ${fn}();\n")
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+  set(src ${RLFJ_REGISTRY_DIR}/robot_${robot}.cc)
+  file(CONFIGURE OUTPUT ${src} CONTENT
+"${includes}#include \"runtime/robot_model.h\"
+namespace rlfj::registry {
+${decls}RobotModel Make_${robot}() {
+  RobotModel m = RLFJ_ROBOT_MODEL_DATA(${robot});
+${assign}  return m;
 }
 }  // namespace rlfj::registry
 ")
   list(APPEND RLFJ_ROBOT_SOURCES ${src})
 endforeach()
-set(decls "")
-set(calls "")
-foreach(robot ${RLFJ_ROBOT_NAMES})
-  string(APPEND decls "RobotModel Make_${robot}();\n")
-  string(APPEND calls "  v.push_back(Make_${robot}());\n")
-endforeach()
-file(CONFIGURE OUTPUT ${RLFJ_REGISTRY_DIR}/runtime/robot_registry_list.h CONTENT
-"#pragma once
-#include <vector>
-#include \"runtime/robot_model.h\"
-namespace rlfj::registry {
-${decls}inline std::vector<RobotModel> MakeAllRobots() {
-  std::vector<RobotModel> v;
-${calls}  return v;
-}
-}  // namespace rlfj::registry
-")
 # Large generated headers: -O2 compiles several times faster than -O3 at the
 # same speed (docs/design.md); -g0 because debug information for straight-line
 # code of thousands of temporaries costs minutes (variable tracking) and
 # shows nothing useful.
 set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O2;-g0")
+# The std::complex<double> instantiations serve complex-step derivatives
+# (Jacobians, verification), not the real-time path: -O1 compiles a 7-DOF
+# controller function in half the time of -O2 (docs/performance.md), and
+# without -ffast-math the results are the same IEEE operations either way.
+set_source_files_properties(${RLFJ_ROBOT_COMPLEX_SOURCES} PROPERTIES COMPILE_OPTIONS "-O1;-g0")
 if(RLFJ_SANITIZE)
   # Instrumenting puma560's 8000 lines of straight-line arithmetic takes GCC
   # over half an hour; the generated code only reads and writes the caller's

@@ -3,6 +3,7 @@
 #include <map>
 #include <mutex>
 
+#include "core/block_names.h"
 #include "core/input_error.h"
 #include "runtime/generated_controller.h"
 #include "runtime/psfb_gains.h"
@@ -78,12 +79,20 @@ std::unique_ptr<Controller> MakeRigidPd(const RobotModel& robot, const YamlField
   return std::make_unique<RigidPdController>(robot, std::move(g));
 }
 
-PsfbGainMap ReadGainBlocks(const YamlField& gains) {
+PsfbGainMap ReadGainBlocks(const YamlField& gains, const RobotModel* robot) {
+  const PsfbTruth nominal = robot ? TruePsfbParameters(*robot) : PsfbTruth{};
+  const std::map<std::string, const std::vector<double>*> estimates = {
+      {block::Phi_v_hat0, &nominal.Phi_v}, {block::theta_L_hat0, &nominal.theta_L},
+      {block::theta_f_hat0, &nominal.theta_f}};
   PsfbGainMap map;
   for (const std::string& key : gains.Keys()) {
+    const YamlField v = gains[key];
+    if (robot && estimates.count(key) && v.node().IsScalar() && v.node().Scalar() == "nominal") {
+      map[key] = *estimates.at(key);
+      continue;
+    }
     // Through YamlField's number rules (finite, bounded, decimal), like every
     // other number of a scenario.
-    const YamlField v = gains[key];
     map[key] = v.node().IsSequence() ? v.AsVector(v.node().size()) : std::vector<double>{v.AsDouble()};
   }
   return map;
@@ -96,7 +105,7 @@ std::vector<double> PackedGains(const RobotModel& robot, const char* kind, const
   } catch (const std::invalid_argument& e) {
     gains.Fail(e.what());
   }
-  PsfbGainMap map = ReadGainBlocks(gains);
+  PsfbGainMap map = ReadGainBlocks(gains, &robot);
   try {
     std::vector<double> packed = PackGains(robot, kind, map);
     if (blocks) *blocks = std::move(map);

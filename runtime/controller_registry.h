@@ -37,8 +37,11 @@ std::unique_ptr<Controller> MakeController(const std::string& name, const RobotM
 std::unique_ptr<Controller> MakeRigidPd(const RobotModel& robot, const YamlField& gains);
 
 // The gain blocks of a generated controller's `gains` mapping, by block name
-// (runtime/psfb_gains.h), each value through YamlField's number rules.
-PsfbGainMap ReadGainBlocks(const YamlField& gains);
+// (runtime/psfb_gains.h), each value through YamlField's number rules. With
+// `robot`, an initial estimate (Phi_v_hat0, theta_L_hat0, theta_f_hat0)
+// written as `nominal` takes the description's values (TruePsfbParameters):
+// the adaptation starts from the model the arm was generated from.
+PsfbGainMap ReadGainBlocks(const YamlField& gains, const RobotModel* robot = nullptr);
 // Those blocks packed for the generated controller `kind` (psfb or ofb) of
 // `robot`; InputError at `gains` when the robot has no such controller or a
 // block is missing, unknown or of the wrong size. `blocks`, when given,

@@ -32,6 +32,7 @@ std::string TunedScenarioYaml(const std::string& path, const PsfbGainMap& gains,
   YAML::Node root = YAML::LoadFile(path);
   YAML::Node block = root["controller"]["gains"];
   for (const auto& [name, values] : gains) {
+    if (block[name] && block[name].IsScalar() && block[name].Scalar() == "nominal") continue;  // kept as written
     const auto text = [](double v) { return fmt::format("{:.6g}", v); };
     if (values.size() == 1) {
       block[name] = text(values[0]);
@@ -48,6 +49,13 @@ std::string TunedScenarioYaml(const std::string& path, const PsfbGainMap& gains,
   YAML::Emitter em;
   em << root;
   return std::string(em.c_str()) + "\n";
+}
+
+std::vector<double> ScenarioRestConfiguration(const std::string& path) {
+  const Scenario s = LoadScenario(path);
+  TrajectoryJet<double> jet;
+  s.trajectory->Evaluate(s.options.t0, &jet);
+  return jet[0];
 }
 
 }  // namespace rlfj

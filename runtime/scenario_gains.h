@@ -32,6 +32,11 @@ ScenarioGains ReadScenarioGains(const std::string& path);
 // the scenario `rlfj tune` writes.
 std::string TunedScenarioYaml(const std::string& path, const PsfbGainMap& gains, double rate);
 
+// q_d(t0) of the scenario at `path` (read in full by LoadScenario): the
+// configuration whose held equilibrium the gain analysis and tuning linearise
+// about by default. Under gravity the arm rests there deflected, not at zero.
+std::vector<double> ScenarioRestConfiguration(const std::string& path);
+
 }  // namespace rlfj
 
 #endif  // RLFJ_RUNTIME_SCENARIO_GAINS_H_

@@ -71,6 +71,46 @@ TEST(Linearisation, RestPointWithGravityIsAtTheStaticDeflection) {
   EXPECT_NEAR(pt.q_m[0] - pt.q[0], 10.0 * std::sin(0.5) / 100.0, 1e-15);  // K_m (q_m − q) = m g l sin q
 }
 
+// Under gravity the held configuration is an equilibrium only once the
+// adaptation has settled (zero initial estimates do not compensate G): the
+// rest point moves the estimates to the truth. On one joint Ẋ = 0 to rounding;
+// on the PUMA a residual remains (docs/arms.md), bounded here so that it
+// cannot grow unnoticed, against the 1e14 of the unsettled point.
+TEST(Linearisation, RestPointUnderGravityIsAnEquilibrium) {
+  struct Case {
+    const char* robot;
+    const char* kind;
+    std::vector<double> q_d0;
+    double bound;  // on the residual, relative to max |G|
+  };
+  const Case cases[] = {{"spong1", "psfb", {0.5}, 1e-9},
+                        {"spong1", "ofb", {0.5}, 1e-9},
+                        {"puma560", "psfb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 1e-4},
+                        {"puma560", "ofb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 1e-2}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(c.robot) + " " + c.kind);
+    const RobotModel& r = FindRobot(c.robot);
+    PsfbGainMap g = std::string(c.kind) == "psfb"
+                        ? PsfbGainMap{{"k", {2}},       {"Psi", {1}},     {"k_L", {10}},    {"k_m", {10}},
+                                      {"alpha1", {1}},  {"alpha2", {1}},  {"alpha3", {1}},  {"k_f1", {2}},
+                                      {"k_f2", {4}},    {"k_n2", {1e-3}}, {"k_n3", {1e-3}}, {"k_n4", {1e-3}},
+                                      {"k_n5", {1e-3}}, {"k_n6", {1e-3}}, {"Gamma", {0.5}}, {"Gamma_L", {0.1}},
+                                      {"Gamma_f", {0.1}}}
+                        : PsfbGainMap{{"k", {2}},      {"Psi", {1}},   {"alpha1", {1}}, {"alpha2", {1}}, {"alpha3", {1}},
+                                      {"k_s", {10}},   {"k_n7", {1e-3}}, {"k_n8", {1e-6}}, {"Gamma", {0.5}}};
+    const std::vector<double> packed = PackGains(r, c.kind, g);
+    const ClosedLoopPoint pt = RestPoint(r, packed, c.q_d0, c.kind);
+    std::vector<double> G(r.dof);
+    r.f.gravity(c.q_d0.data(), r.theta_true.data(), G.data());
+    double g_max = 0;
+    for (double v : G) g_max = std::max(g_max, std::abs(v));
+    ASSERT_GT(g_max, 1.0);  // the configuration is gravity-loaded
+    const Linearisation lin = LineariseClosedLoop(r, pt);
+    // Scale: the accelerations gravity would cause, G/J.
+    EXPECT_LT(lin.equilibrium_residual, c.bound * g_max);
+  }
+}
+
 }  // namespace
 }  // namespace rlfj
 

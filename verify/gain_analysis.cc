@@ -10,6 +10,7 @@
 #include "core/block_names.h"
 #include "core/complex_step.h"
 #include "runtime/plant.h"
+#include "runtime/psfb_gains.h"
 #include "verify/closed_loop.h"
 #include "verify/eigenvalues.h"
 #include "verify/stability_margin.h"
@@ -53,6 +54,85 @@ void Split(const std::vector<Eigenvalue>& ev, std::vector<Cplx>* values, std::ve
     values->push_back(e.value);
     condition->push_back(e.condition);
     error_bound->push_back(e.error_bound);
+  }
+}
+
+// Ẋ at `pt` and its complex-step columns with respect to the entries `cols`
+// of X = (q, q̇, q_m, q̇_m, x).
+Eigen::VectorXd FlowAt(const RobotModel& r, const ClosedLoopPoint& pt, const std::vector<int>& cols,
+                       Eigen::MatrixXd* J) {
+  const int n = r.dof;
+  std::vector<double> X;
+  for (const auto* v : {&pt.q, &pt.q_dot, &pt.q_m, &pt.q_m_dot, &pt.x}) X.insert(X.end(), v->begin(), v->end());
+  const std::vector<double> jet(pt.jet.begin(), pt.jet.begin() + 5 * n);
+  int status = 0;
+  const std::vector<double> f0 = Flow<double>(r, pt.kind, X, jet, pt.gains, &status);
+  if (status) throw std::runtime_error("rest point: tanh filter out of its domain");
+  const std::vector<Cplx> cjet(jet.begin(), jet.end()), cg(pt.gains.begin(), pt.gains.end());
+  J->resize(static_cast<int>(f0.size()), static_cast<int>(cols.size()));
+  for (size_t j = 0; j < cols.size(); ++j) {
+    std::vector<Cplx> Xc(X.begin(), X.end());
+    Xc[cols[j]] += Cplx(0, kComplexStep);
+    const std::vector<Cplx> f = Flow<Cplx>(r, pt.kind, Xc, cjet, cg, &status);
+    for (size_t i = 0; i < f.size(); ++i) (*J)(static_cast<int>(i), static_cast<int>(j)) = f[i].imag() / kComplexStep;
+  }
+  return Eigen::Map<const Eigen::VectorXd>(f0.data(), static_cast<int>(f0.size()));
+}
+
+// Moves a rest point built from the formulas above onto an equilibrium when it
+// is not one. Under gravity the scenario's initial estimates do not give
+// u = G(q) (with zero estimates nothing compensates it), so the point would
+// not be an equilibrium and a linearisation there would describe a transient.
+// The estimates are then set to the true values, the steady state of an
+// adaptation that has converged (Φ̂_v = Φ̂_v(0) + Γ w at rest, so
+// w = Γ⁻¹(Φ_v − Φ̂_v(0)) where Γ > 0; an estimate with zero gain cannot move
+// and keeps its initial value), and Gauss–Newton steps on the other controller
+// states remove the rounding that the controller's high gains amplify. A point
+// that already is an equilibrium (no gravity at q_d0, or estimates that
+// balance it) is left as it is. Exact on one joint; on the 6- and 7-DOF arms a
+// residual of 1e-3..1e-1 rad/s² remains (docs/arms.md), reported as
+// Linearisation::equilibrium_residual.
+void SettleRestPoint(const RobotModel& r, ClosedLoopPoint* pt) {
+  const GeneratedControllerInfo& info = r.Controller(pt->kind);
+  const int n = r.dof;
+  Eigen::MatrixXd unused;
+  if (FlowAt(r, *pt, {}, &unused).lpNorm<Eigen::Infinity>() == 0) return;
+  const PsfbTruth truth = TruePsfbParameters(r);
+  std::vector<bool> adaptive(info.num_states, false);
+  const auto settle = [&](const char* state, const char* gain, const char* initial, const std::vector<double>& value,
+                          bool through_gain) {
+    const BlockInfo& b = GeneratedControllerInfo::Find(info.state_blocks, state);
+    const BlockInfo& g = GeneratedControllerInfo::Find(info.gain_blocks, gain);
+    const BlockInfo& x0 = GeneratedControllerInfo::Find(info.gain_blocks, initial);
+    for (int k = 0; k < b.size(); ++k) {
+      adaptive[b.offset + k] = true;
+      const double gamma = pt->gains[g.offset + k];
+      if (!(gamma > 0)) continue;
+      pt->x[b.offset + k] = through_gain ? (value[k] - pt->gains[x0.offset + k]) / gamma : value[k];
+    }
+  };
+  settle(block::w, block::Gamma, block::Phi_v_hat0, truth.Phi_v, true);
+  if (pt->kind == "psfb") {
+    settle(block::theta_L_hat, block::Gamma_L, block::theta_L_hat0, truth.theta_L, false);
+    settle(block::theta_f_hat, block::Gamma_f, block::theta_f_hat0, truth.theta_f, false);
+  }
+  std::vector<int> cols;
+  for (int k = 0; k < info.num_states; ++k)
+    if (!adaptive[k]) cols.push_back(4 * n + k);
+  double last = INFINITY;
+  for (int iteration = 0; iteration < 6; ++iteration) {
+    Eigen::MatrixXd J;
+    const Eigen::VectorXd f = FlowAt(r, *pt, cols, &J);
+    const double size = f.lpNorm<Eigen::Infinity>();
+    if (size == 0 || !(size < last)) return;
+    last = size;
+    const Eigen::VectorXd step = J.completeOrthogonalDecomposition().solve(-f);
+    const ClosedLoopPoint before = *pt;
+    for (size_t j = 0; j < cols.size(); ++j) pt->x[cols[j] - 4 * n] += step(static_cast<int>(j));
+    if (!(FlowAt(r, *pt, {}, &unused).lpNorm<Eigen::Infinity>() < size)) {
+      *pt = before;  // rounding level reached
+      return;
+    }
   }
 }
 
@@ -105,6 +185,7 @@ ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains,
   if (kind == "ofb") {
     // The observer at the plant's rest state: x̂1 = ϱ − K_m e = q_m (e = 0), x̂2 = 0.
     for (int i = 0; i < n; ++i) set(block::rho, i, pt.q_m[i]);
+    SettleRestPoint(r, &pt);
     return pt;
   }
   // Steady state of the filters (43) with r1 = q_m and u = G(q).
@@ -120,6 +201,7 @@ ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains,
     set(block::v_01, i, kf2 > 0 ? G[i] / kf2 : 0);
     set(block::v_02, i, kf2 > 0 ? kf1 * G[i] / kf2 : 0);
   }
+  SettleRestPoint(r, &pt);
   return pt;
 }
 

@@ -26,9 +26,12 @@ GainCondition EvaluateCondition79(const RobotModel& robot, const std::vector<dou
 
 // Closed-loop state (q, q̇, q_m, q̇_m, x) at rest at q_d0 with the desired
 // trajectory held there: q = q_d0, q_m = q + K_m⁻¹ G(q) (static deflection),
-// velocities zero, the controller's initial state with its filters at their
-// steady state (psfb) or its observer at the plant's state (ofb). An
-// equilibrium when the controller's torque there is G(q).
+// velocities zero, the controller's filters at their steady state (psfb) or
+// its observer at the plant's state (ofb), and the adaptive estimates moved
+// from the gains' initial values to where the adaptation settles while q_d0
+// is held (the controller's torque there is G(q)): an equilibrium of the
+// closed loop also under gravity, whenever the adaptation gains allow one
+// (Linearisation::equilibrium_residual reports how exactly).
 ClosedLoopPoint RestPoint(const RobotModel& robot, const std::vector<double>& gains, const std::vector<double>& q_d0,
                           const std::string& kind = "psfb");
 

@@ -120,9 +120,11 @@ TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const 
   TuningResult r;
   auto radius = [&](const PsfbGainMap& g) -> double {
     try {
-      return LineariseSampledData(robot, RestPoint(robot, PackGains(robot, o.kind, g), q_d0, o.kind), o.sample_rate,
-                                  o.scheme)
-          .spectral_radius;
+      const ClosedLoopPoint rest = RestPoint(robot, PackGains(robot, o.kind, g), q_d0, o.kind);
+      const double sampled = LineariseSampledData(robot, rest, o.sample_rate, o.scheme).spectral_radius;
+      if (!o.continuous_too) return sampled;
+      const double continuous = std::exp(LineariseClosedLoop(robot, rest).rightmost.real() / o.sample_rate);
+      return std::max(sampled, continuous);
     } catch (const std::runtime_error&) {
       return INFINITY;  // the filter left its domain: not a candidate
     }
@@ -134,13 +136,15 @@ TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const 
   const ClosedLoopPoint rest = RestPoint(robot, PackGains(robot, o.kind, r.gains), q_d0, o.kind);
   r.continuous = LineariseClosedLoop(robot, rest);
   r.sampled = LineariseSampledData(robot, rest, o.sample_rate, o.scheme);
-  r.radius = r.sampled.spectral_radius;
+  r.radius = o.continuous_too ? std::max(r.sampled.spectral_radius,
+                                         std::exp(r.continuous.rightmost.real() / o.sample_rate))
+                              : r.sampled.spectral_radius;
   r.changes = search.Changes(z, r.gains);
   return r;
 }
 
 AlongResult TuneGainsAlong(const std::string& path, const PsfbGainMap& start, double horizon,
-                           const TuningOptions& o) {
+                           const std::vector<double>& q_d0, const TuningOptions& o) {
   const Scenario s = LoadScenario(path);
   const RobotModel& robot = *s.robot;
   SimulationOptions sim = s.options;
@@ -148,7 +152,7 @@ AlongResult TuneGainsAlong(const std::string& path, const PsfbGainMap& start, do
   const double rate = sim.mode == SimulationMode::kSampledData ? sim.sample_rate : o.sample_rate;
   auto score = [&](const PsfbGainMap& g) -> double {
     const std::vector<double> packed = PackPsfbGains(robot, g);
-    const ClosedLoopPoint rest = RestPoint(robot, packed, std::vector<double>(robot.dof, 0.0));
+    const ClosedLoopPoint rest = RestPoint(robot, packed, q_d0);
     if (!LineariseSampledData(robot, rest, rate, o.scheme).stable()) return INFINITY;
     const GeneratedController controller(robot, "psfb", s.controller_name == "emk" ? EmkGains(robot, packed) : packed,
                                          s.controller_name);

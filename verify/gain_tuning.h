@@ -15,7 +15,10 @@ namespace rlfj::verify {
 // loop stable, starting from a given set (Table II):
 //   objective   the spectral radius of the sampled-data loop linearised at rest
 //               (LineariseSampledData at `sample_rate` with `scheme`, neutral
-//               adaptation modes excluded);
+//               adaptation modes excluded) and, with `continuous_too`, the
+//               continuous loop's rightmost mode as the radius it would have
+//               at that rate, exp(T Re λ): the larger of the two, so that a set
+//               below 1 is stable both sampled and in continuous time;
 //   constraints each tuned gain stays within [g0 / max_factor, g0 · max_factor]
 //               of its starting value; the adaptation gains and initial
 //               estimates are not touched;
@@ -31,6 +34,7 @@ struct TuningOptions {
                                      block::alpha2, block::alpha3, block::k_f1, block::k_f2, block::k_n2,
                                      block::k_n3, block::k_n4, block::k_n5, block::k_n6};
   double max_factor = 10;
+  bool continuous_too = true;
   double target_radius = 0;  // 0: run until the step is below ×1.01
   int max_evaluations = 4000;
 };
@@ -42,7 +46,7 @@ inline const std::vector<std::string> kOfbTunedBlocks = {block::k,      block::P
 
 struct TuningResult {
   PsfbGainMap gains;
-  double start_radius = 0, radius = 0;
+  double start_radius = 0, radius = 0;  // the objective (above) at the start and at the result
   Linearisation continuous;      // of the tuned set, at rest
   SampledLinearisation sampled;  // of the tuned set
   int evaluations = 0;
@@ -66,8 +70,9 @@ struct AlongResult {
   int evaluations = 0;
   std::vector<std::string> changes;
 };
+// The sampled-loop check that rejects a candidate is made at rest at `q_d0`.
 AlongResult TuneGainsAlong(const std::string& scenario_path, const PsfbGainMap& start, double horizon,
-                           const TuningOptions& options);
+                           const std::vector<double>& q_d0, const TuningOptions& options);
 
 }  // namespace rlfj::verify
 
