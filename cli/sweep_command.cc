@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "sweep/gain_search.h"
 #include "sweep/sbatch.h"
 #include "sweep/sweep_merge.h"
 #include "sweep/sweep_run.h"
@@ -63,6 +64,37 @@ int Merge(const std::string& dir, bool plots) {
   return 0;
 }
 
+// A spec with a search: block (sweep/gain_search.h): one sweep per stage.
+int Search(const std::string& path, const std::string& dir, const SweepRunOptions& ro) {
+  const GainSearchSpec spec = LoadGainSearchSpec(path);
+  GainSearchOptions go;
+  go.sweep = ro;
+  go.stage_started = [](const std::string& name, long n) {
+    fmt::print(stderr, "rlfj sweep: gain search, {}: {} candidates\n", name, n);
+  };
+  const GainSearchReport r = RunGainSearch(spec, dir, go);
+  if (r.rank != 0) return 0;
+  if (!r.complete) {
+    fmt::print("rlfj sweep: gain search {}: this shard's share of {} is done; rerun every shard once all are "
+               "done (each stage needs the one before)\n",
+               path, r.waiting);
+    return 0;
+  }
+  long n = 0;
+  for (const GainSearchStage& s : r.stages) n += s.tasks;
+  fmt::print("rlfj sweep: gain search {} -> {}: {} candidates in {} stage{}, {:.3g} s wall\n", path, dir, n,
+             r.stages.size(), r.stages.size() == 1 ? "" : "s", r.wall_seconds);
+  if (r.found)
+    fmt::print("  best: stage {} task {}: objective {:.6g} deg, max |u| {:.6g} N m -> {}/best.yaml\n", r.best.stage,
+               r.best.task, r.best.objective, r.best.max_u, dir);
+  else
+    fmt::print("  no candidate survived within the limits (best ranked: stage {} task {}, t reached {:.6g} s)\n",
+               r.best.stage, r.best.task, r.best.t_reached);
+  if (r.wrote_report) fmt::print("  report: {}/search.md, {}/candidates.csv\n", dir, dir);
+  else fmt::print("  every stage is done; run without --shard to write the report\n");
+  return 0;
+}
+
 }  // namespace
 
 std::function<int()> AddSweepCommand(CLI::App& app) {
@@ -104,7 +136,12 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
       fmt::print(stderr, "rlfj: error: sweep needs SPEC.yaml and -o DIR (or --merge DIR)\n");
       return 2;
     }
-    const SweepSpec spec = LoadSweepSpec(o->spec);
+    const bool search = IsGainSearchSpec(o->spec);
+    if (search && o->emit_sbatch > 0) {
+      fmt::print(stderr, "rlfj: error: --emit-sbatch is for sweeps; a gain search runs stage by stage (docs/gain_search.md)\n");
+      return 2;
+    }
+    const SweepSpec spec = search ? SweepSpec{} : LoadSweepSpec(o->spec);
     if (o->emit_sbatch > 0) {
       SbatchOptions so;
       so.shards = o->emit_sbatch;
@@ -133,6 +170,7 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
       auto p = std::make_shared<Progress>(tty);
       ro.progress = [p](const SweepProgress& s) { (*p)(s); };
     }
+    if (search) return Search(o->spec, o->dir, ro);
     const SweepRunReport r = RunSweep(spec, o->dir, ro);
     if (r.rank != 0) return 0;
     // Rank 0's times stand for the job: every rank starts together and the merge waits for all.

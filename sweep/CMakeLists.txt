@@ -2,7 +2,10 @@
 # run by a thread pool, MPI ranks or Slurm array shards, merged into one table.
 find_package(Threads REQUIRED)
 add_library(rlfj_sweep
+  gain_search.cc
+  gain_search_spec.cc
   key_path.cc
+  latin_hypercube.cc
   mpi_world.cc
   sbatch.cc
   shard_file.cc

@@ -43,6 +43,7 @@ MpiWorld::MpiWorld() {
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (!initialised) MPI_Init(nullptr, nullptr);
+  owns_ = !initialised;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   active_ = true;
@@ -56,7 +57,7 @@ MpiWorld::MpiWorld() {
 
 MpiWorld::~MpiWorld() {
 #ifdef RLFJ_HAVE_MPI
-  if (active_) MPI_Finalize();
+  if (owns_) MPI_Finalize();
 #endif
 }
 

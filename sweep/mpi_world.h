@@ -7,6 +7,8 @@ namespace rlfj {
 // mpirun (OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_SIZE in the environment), in
 // which case MPI is initialised here and finalised in the destructor. Only
 // the thread that made it calls MPI (MPI_THREAD_FUNNELED is not needed).
+// Only the world that initialised MPI finalises it, so a gain search can hold
+// one for the whole job while each of its sweeps makes its own.
 class MpiWorld {
  public:
   // Throws std::runtime_error when started by mpirun but rlfj was built
@@ -33,6 +35,7 @@ class MpiWorld {
  private:
   int rank_ = 0, size_ = 1;
   bool active_ = false;
+  bool owns_ = false;  // this world called MPI_Init
 };
 
 }  // namespace rlfj

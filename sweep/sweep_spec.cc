@@ -49,8 +49,10 @@ std::string CheckedPath(const YamlField& f) {
   return path;
 }
 
+}  // namespace
+
 // Parses the base scenario with `overrides` applied; an error becomes one at `where`.
-void CheckOverride(const SweepSpec& spec, const std::vector<std::pair<std::string, YAML::Node>>& overrides,
+void CheckScenarioOverrides(const SweepSpec& spec, const std::vector<std::pair<std::string, YAML::Node>>& overrides,
                    const YamlField& where, const std::string& what) {
   YAML::Node tree = LoadYamlStrict(spec.base_text, spec.base_file);
   try {
@@ -64,6 +66,13 @@ void CheckOverride(const SweepSpec& spec, const std::vector<std::pair<std::strin
   } catch (const InputError& e) {
     where.Fail(what + " is refused by the scenario: " + e.what());
   }
+}
+
+namespace {
+
+void CheckOverride(const SweepSpec& spec, const std::vector<std::pair<std::string, YAML::Node>>& overrides,
+                   const YamlField& where, const std::string& what) {
+  CheckScenarioOverrides(spec, overrides, where, what);
 }
 
 // Relative axes multiply the base scenario's value: the plant's J, B, K_m and
@@ -201,8 +210,57 @@ RandomAxis ReadRandomAxis(const YamlField& f, const SweepSpec& spec, const Scena
   return a;
 }
 
-SweepSpec Parse(const YamlField& root, const std::string& text) {
-  root.CheckKeys({"name", "base", "set", "grid", "random", "samples", "seed", "metrics"});
+// points: {keys, scale, values}. Every row must have one finite number per
+// key; the scenario parser checks the corner of the smallest and the corner
+// of the largest values (a box holding every row), like a random axis's ends.
+template <typename Claim>
+void ReadPoints(const YamlField& f, SweepSpec& spec, Claim claim) {
+  f.CheckKeys({"keys", "scale", "values"});
+  PointAxes& p = spec.points;
+  p.line = f.line();
+  const YamlField keys = f.Require("keys");
+  if (!keys.node().IsSequence() || keys.node().size() == 0) keys.Fail("expected a non-empty list of key paths");
+  for (size_t k = 0; k < keys.node().size(); ++k) {
+    p.keys.push_back(CheckedPath(keys[k]));
+    claim(keys[k], p.keys.back());
+  }
+  p.log_scale.assign(p.keys.size(), false);
+  if (const YamlField scale = f["scale"]; scale.present()) {
+    if (!scale.node().IsSequence() || scale.node().size() != p.keys.size())
+      scale.Fail(fmt::format("expected a list of {} entries (log or linear), one per key", p.keys.size()));
+    for (size_t k = 0; k < p.keys.size(); ++k) p.log_scale[k] = scale[k].AsChoice({"log", "linear"}) == "log";
+  }
+  const YamlField values = f.Require("values");
+  if (!values.node().IsSequence() || values.node().size() == 0) values.Fail("expected a non-empty list of rows");
+  if (values.node().size() > kMaxGridValues * 10) values.Fail("too many rows");
+  std::vector<double> lo(p.keys.size(), 0), hi(p.keys.size(), 0);
+  for (size_t r = 0; r < values.node().size(); ++r) {
+    const YamlField row = values[r];
+    if (!row.node().IsSequence() || row.node().size() != p.keys.size())
+      row.Fail(fmt::format("expected a list of {} numbers, one per key", p.keys.size()));
+    std::vector<double> v = row.AsVector(p.keys.size());
+    for (size_t k = 0; k < v.size(); ++k) {
+      if (p.log_scale[k] && !(v[k] > 0)) row[k].Fail("scale log needs values > 0");
+      lo[k] = r == 0 ? v[k] : std::min(lo[k], v[k]);
+      hi[k] = r == 0 ? v[k] : std::max(hi[k], v[k]);
+    }
+    p.values.push_back(std::move(v));
+  }
+  for (const auto* corner : {&lo, &hi}) {
+    std::vector<std::pair<std::string, YAML::Node>> o;
+    std::string what;
+    for (size_t k = 0; k < p.keys.size(); ++k) {
+      o.emplace_back(p.keys[k], YAML::Node(fmt::format("{}", (*corner)[k])));
+      what += fmt::format("{}{} = {}", k ? ", " : "", p.keys[k], (*corner)[k]);
+    }
+    CheckOverride(spec, o, values, what);
+  }
+}
+
+SweepSpec Parse(const YamlField& root, const std::string& text, bool allow_search) {
+  std::set<std::string> allowed = {"name", "base", "set", "points", "grid", "random", "samples", "seed", "metrics"};
+  if (allow_search) allowed.insert("search");
+  root.CheckKeys(allowed);
   SweepSpec spec;
   spec.file = root.file();
   spec.text = text;
@@ -242,6 +300,10 @@ SweepSpec Parse(const YamlField& root, const std::string& text) {
   }
 
   double tasks = 1;
+  if (const YamlField points = root["points"]; points.present()) {
+    ReadPoints(points, spec, claim);
+    tasks *= static_cast<double>(spec.points.values.size());
+  }
   if (const YamlField grid = root["grid"]; grid.present()) {
     if (!grid.node().IsSequence()) grid.Fail("expected a list of {key, values}");
     for (size_t g = 0; g < grid.node().size(); ++g) {
@@ -304,7 +366,7 @@ void SweepSpec::ApplySet(YAML::Node tree) const {
 }
 
 long SweepSpec::num_tasks() const {
-  long n = samples;
+  long n = samples * (points.empty() ? 1 : static_cast<long>(points.values.size()));
   for (const GridAxis& g : grid) n *= static_cast<long>(g.values.size());
   return n;
 }
@@ -320,13 +382,17 @@ const std::vector<std::string>& SweepMetricNames() {
 }
 
 SweepSpec ParseSweepSpec(const std::string& text, const std::string& file) {
-  return Parse(YamlField::Root(LoadYamlStrict(text, file), file), text);
+  return Parse(YamlField::Root(LoadYamlStrict(text, file), file), text, false);
 }
 
 SweepSpec LoadSweepSpec(const std::string& path) {
   std::string text;
   const YAML::Node root = LoadYamlFileStrict(path, &text);
-  return Parse(YamlField::Root(root, path), text);
+  return Parse(YamlField::Root(root, path), text, false);
+}
+
+SweepSpec ParseSweepSpecRoot(const YamlField& root, const std::string& text, bool allow_search) {
+  return Parse(root, text, allow_search);
 }
 
 }  // namespace rlfj

@@ -3,6 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/yaml_field.h"
+
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -21,6 +23,10 @@ namespace rlfj {
 //     - {key: plant.J, distribution: uniform, low: 0.8, high: 1.2, relative: true}
 //     - {key: measurement.link_noise_std, distribution: log_uniform, low: 1e-6, high: 1e-4}
 //     - {key: sample_rate, distribution: normal, mean: 2500, std: 200, low: 1000, high: 4000}
+//   points:                         # listed points (a gain search's candidates), slowest of all
+//     keys: [controller.gains.k[0], controller.gains.k_n2]
+//     scale: [log, log]             # optional: how the summary bins each key (default linear)
+//     values: [[3.05, 0.0015], [2.1, 0.004]]
 //   samples: 6                      # tasks per grid point (default 1)
 //   seed: 1                         # master seed (default 1)
 //   metrics: [max_ss_error_deg, max_abs_u]   # optional subset of SweepMetricNames()
@@ -58,6 +64,15 @@ struct RandomAxis {
   std::string target_key;  // where the override is written (key, or plant.J for plant.J[i])
 };
 
+// Listed points: task i takes row i / (grid points x samples) of `values`.
+struct PointAxes {
+  std::vector<std::string> keys;
+  std::vector<bool> log_scale;  // per key: the summary bins it on a log scale
+  std::vector<std::vector<double>> values;
+  int line = 0;
+  bool empty() const { return keys.empty(); }
+};
+
 struct SweepSpec {
   std::string file;  // as given, for messages
   std::string text;  // the spec's YAML
@@ -67,6 +82,7 @@ struct SweepSpec {
   // Fixed overrides (key path, value as YAML text). Kept as text so that no
   // yaml-cpp node is shared between the threads that build tasks.
   std::vector<std::pair<std::string, std::string>> set;
+  PointAxes points;
   std::vector<GridAxis> grid;
   std::vector<RandomAxis> random;
   long samples = 1;
@@ -95,6 +111,14 @@ const std::vector<std::string>& SweepMetricNames();
 // parser refuses (the axis's line, the parser's message).
 SweepSpec LoadSweepSpec(const std::string& path);
 SweepSpec ParseSweepSpec(const std::string& text, const std::string& file);
+// The same from a loaded root; with `allow_search`, a top-level search: block
+// is left to the caller (sweep/gain_search_spec.h).
+SweepSpec ParseSweepSpecRoot(const YamlField& root, const std::string& text, bool allow_search);
+
+// Parses the base scenario with spec.set and `overrides` applied (key path,
+// value). Throws InputError at `where` ("WHAT is refused by the scenario: ...").
+void CheckScenarioOverrides(const SweepSpec& spec, const std::vector<std::pair<std::string, YAML::Node>>& overrides,
+                            const YamlField& where, const std::string& what);
 
 }  // namespace rlfj
 

@@ -53,6 +53,30 @@ struct AxisGroups {
 std::vector<AxisGroups> FailureByAxis(const SweepSpec& spec, const SweepTable& t) {
   std::vector<AxisGroups> out;
   const int status = t.Find("status");
+  // Listed points (a gain search's candidates): kAxisBins bins over the range of each key's values.
+  for (size_t k = 0; k < spec.points.keys.size(); ++k) {
+    const std::string& key = spec.points.keys[k];
+    AxisGroups a{key, {}, std::vector<long>(kAxisBins), std::vector<long>(kAxisBins)};
+    const bool log = spec.points.log_scale[k];
+    double lo = spec.points.values[0][k], hi = lo;
+    for (const auto& row : spec.points.values) lo = std::min(lo, row[k]), hi = std::max(hi, row[k]);
+    if (log) lo = std::log(lo), hi = std::log(hi);
+    if (!(hi > lo)) hi = lo + 1;  // one value: every row in the first bin
+    for (int b = 0; b < kAxisBins; ++b) {
+      const double x0 = lo + (hi - lo) * b / kAxisBins, x1 = lo + (hi - lo) * (b + 1) / kAxisBins;
+      a.labels.push_back(fmt::format("{:.4g}..{:.4g}", log ? std::exp(x0) : x0, log ? std::exp(x1) : x1));
+    }
+    const int c = t.Find(key);
+    for (size_t r = 0; r < t.text.size(); ++r) {
+      double x = t.Number(r, c);
+      if (std::isnan(x)) continue;
+      if (log) x = std::log(x);
+      const int b = std::clamp(static_cast<int>((x - lo) / (hi - lo) * kAxisBins), 0, kAxisBins - 1);
+      ++a.tasks[static_cast<size_t>(b)];
+      if (t.text[r][static_cast<size_t>(status)] != "ok") ++a.failed[static_cast<size_t>(b)];
+    }
+    out.push_back(a);
+  }
   for (const GridAxis& g : spec.grid) {
     AxisGroups a{g.key, g.values, std::vector<long>(g.values.size()), std::vector<long>(g.values.size())};
     const int c = t.Find(g.key);
@@ -207,6 +231,7 @@ std::string SweepSummaryMarkdown(const SweepSpec& spec, const SweepTable& t, boo
   md += "- spec: " + Code(fs::path(spec.file).filename().string()) +
         "; base scenario: " + Code(fs::path(spec.base_file).filename().string()) + "\n";
   std::string shape;
+  if (!spec.points.empty()) shape += fmt::format("{} listed points x ", spec.points.values.size());
   for (const GridAxis& g : spec.grid) shape += fmt::format("{} values of {} x ", g.values.size(), Code(g.key));
   md += fmt::format("- tasks: {} ({}{} sample{} per grid point); master seed {}\n", spec.num_tasks(), shape,
                     spec.samples, spec.samples == 1 ? "" : "s", spec.seed);

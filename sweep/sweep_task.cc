@@ -105,6 +105,7 @@ std::uint64_t TaskSeed(std::uint64_t master, long i) {
 
 std::vector<std::string> AxisColumns(const SweepSpec& spec) {
   std::vector<std::string> c = {"task", "seed"};
+  c.insert(c.end(), spec.points.keys.begin(), spec.points.keys.end());
   for (const GridAxis& g : spec.grid) c.push_back(g.key);
   for (const RandomAxis& r : spec.random) c.insert(c.end(), r.entry_keys.begin(), r.entry_keys.end());
   return c;
@@ -158,8 +159,18 @@ SweepTask MakeTask(const SweepSpec& spec, long i) {
   t.seed = TaskSeed(spec.seed, i);
   t.scenario = LoadYamlStrict(spec.base_text, spec.base_file);
   spec.ApplySet(t.scenario);
-  // Grid point: mixed radix, last axis fastest.
+  // Grid point: mixed radix, last axis fastest; listed points slowest of all.
   long point = i / spec.samples;
+  long grid_points = 1;
+  for (const GridAxis& g : spec.grid) grid_points *= static_cast<long>(g.values.size());
+  if (!spec.points.empty()) {
+    const std::vector<double>& row = spec.points.values[static_cast<size_t>(point / grid_points)];
+    for (size_t k = 0; k < row.size(); ++k) {
+      t.axis_values.push_back(fmt::format("{}", row[k]));
+      SetAtKeyPath(t.scenario, spec.points.keys[k], YAML::Node(t.axis_values.back()));
+    }
+    point %= grid_points;
+  }
   std::vector<size_t> digits(spec.grid.size());
   for (size_t g = spec.grid.size(); g-- > 0;) {
     const long size = static_cast<long>(spec.grid[g].values.size());
