@@ -410,20 +410,28 @@ std::string GainSearchMarkdown(const GainSearchSpec& spec, const GainSearchRepor
       md += fmt::format("| {:.3g}..{:.3g} | {} |\n", hi * b / kBins, hi * (b + 1) / kBins, bins[static_cast<size_t>(b)]);
   }
   md += "\n## Where the stage-0 survivors lie\n\nPer gain, ten equal slices of the box (log where the scale is): "
-        "candidates that reached the horizon (within and over the limits) of those in the slice.\n";
+        "candidates that reached the horizon (within and over the limits) of those in the slice, and the median "
+        "time the slice's candidates reached (where they last longest when none survives).\n";
   for (size_t g = 0; g < spec.gains.size(); ++g) {
-    md += "\n### `" + spec.gains[g].key + "`\n\n| slice | candidates | survived | within limits |\n|---|---:|---:|---:|\n";
+    md += "\n### `" + spec.gains[g].key +
+          "`\n\n| slice | candidates | survived | within limits | median t reached (s) |\n|---|---:|---:|---:|---:|\n";
     std::vector<long> n(kBins, 0), survived(kBins, 0), within(kBins, 0);
+    std::vector<std::vector<double>> reached(kBins);
     for (const SearchCandidate* c : lhs) {
       const size_t b = static_cast<size_t>(std::clamp(static_cast<int>(c->z[g] * kBins), 0, kBins - 1));
       ++n[b];
+      if (!std::isnan(c->t_reached)) reached[b].push_back(c->t_reached);
       if (c->rank_class <= 1) ++survived[b];
       if (c->rank_class == 0) ++within[b];
     }
-    for (int b = 0; b < kBins; ++b)
-      md += fmt::format("| {}..{} | {} | {} | {} |\n", Num(spec.gains[g].At(static_cast<double>(b) / kBins)),
+    for (int b = 0; b < kBins; ++b) {
+      std::vector<double>& t = reached[static_cast<size_t>(b)];
+      std::sort(t.begin(), t.end());
+      md += fmt::format("| {}..{} | {} | {} | {} | {} |\n", Num(spec.gains[g].At(static_cast<double>(b) / kBins)),
                         Num(spec.gains[g].At(static_cast<double>(b + 1) / kBins)), n[static_cast<size_t>(b)],
-                        survived[static_cast<size_t>(b)], within[static_cast<size_t>(b)]);
+                        survived[static_cast<size_t>(b)], within[static_cast<size_t>(b)],
+                        t.empty() ? "-" : Num(t[(t.size() - 1) / 2]));
+    }
   }
   md += "\nEvery candidate: `candidates.csv`; each stage's sweep: `STAGE/results.csv`, `STAGE/summary.md` (histograms of "
         "the metrics and of the failure times, failure rate per gain slice).\n";

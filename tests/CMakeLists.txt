@@ -173,3 +173,5 @@ rlfj_add_test(sweep_test SOURCES sweep_test.cc LIBS rlfj_sweep)
 if(RLFJ_HAVE_MPI)
   target_compile_definitions(sweep_test PRIVATE RLFJ_HAVE_MPI=1)
 endif()
+# The gain search on the sweep engine (sweep/gain_search.h): sampling, ranking, spec checks, determinism.
+rlfj_add_test(gain_search_test SOURCES gain_search_test.cc LIBS rlfj_sweep)
