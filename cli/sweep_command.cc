@@ -90,6 +90,7 @@ int Search(const std::string& path, const std::string& dir, const SweepRunOption
   else
     fmt::print("  no candidate survived within the limits (best ranked: stage {} task {}, t reached {:.6g} s)\n",
                r.best.stage, r.best.task, r.best.t_reached);
+  if (!r.plot_warning.empty()) fmt::print(stderr, "rlfj sweep: warning: {}\n", r.plot_warning);
   if (r.wrote_report) fmt::print("  report: {}/search.md, {}/candidates.csv\n", dir, dir);
   else fmt::print("  every stage is done; run without --shard to write the report\n");
   return 0;

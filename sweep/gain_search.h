@@ -63,6 +63,7 @@ struct GainSearchReport {
   SearchCandidate best;
   bool confirm_skipped = false;  // confirm: was asked for but no candidate survived the screen
   bool wrote_report = false;     // search.md, candidates.csv (and best.yaml when found) were written
+  std::string plot_warning;      // non-empty when gnuplot could not make plots/
   int rank = 0;
   double wall_seconds = 0;
 };
@@ -82,8 +83,15 @@ struct GainSearchReport {
 // run without --shard. Everything is a function of the spec.
 GainSearchReport RunGainSearch(const GainSearchSpec& spec, const std::string& dir, const GainSearchOptions& options);
 
-// search.md for a finished search.
-std::string GainSearchMarkdown(const GainSearchSpec& spec, const GainSearchReport& report);
+// search.md for a finished search (with links to plots/ when `with_plots`).
+std::string GainSearchMarkdown(const GainSearchSpec& spec, const GainSearchReport& report, bool with_plots);
+
+// Writes folder/plots.gp, its data and runs gnuplot there: reached.png (the
+// time each Latin-hypercube candidate reached against each gain, survivors
+// marked) and failure_times.png (their distribution). Returns a warning, or
+// empty when gnuplot ran. Titles go through GnuplotQuote.
+std::string WriteGainSearchPlots(const GainSearchSpec& spec, const GainSearchReport& report,
+                                 const std::string& folder);
 
 // candidates.csv: stage, task, the gains, class, score, status, stopped_by,
 // t_reached, objective, max_abs_u, max_abs_u_ss, max_abs_deflection_deg.
