@@ -87,8 +87,8 @@ GainSearchReport RunGainSearch(const GainSearchSpec& spec, const std::string& di
 std::string GainSearchMarkdown(const GainSearchSpec& spec, const GainSearchReport& report, bool with_plots);
 
 // Writes folder/plots.gp, its data and runs gnuplot there: reached.png (the
-// time each Latin-hypercube candidate reached against each gain, survivors
-// marked) and failure_times.png (their distribution). Returns a warning, or
+// time each candidate reached against each gain, the Latin hypercube, the
+// refinement and the survivors marked) and failure_times.png (their distribution). Returns a warning, or
 // empty when gnuplot ran. Titles go through GnuplotQuote.
 std::string WriteGainSearchPlots(const GainSearchSpec& spec, const GainSearchReport& report,
                                  const std::string& folder);
