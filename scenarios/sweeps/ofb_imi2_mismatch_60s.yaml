@@ -15,5 +15,5 @@ random:
   - {key: plant.B, distribution: uniform, low: 0.8, high: 1.2, relative: true}
   - {key: plant.K_m, distribution: uniform, low: 0.8, high: 1.2, relative: true}
   - {key: plant.theta, distribution: uniform, low: 0.8, high: 1.2, relative: true}
-samples: 200
+samples: 100
 seed: 2026
