@@ -118,6 +118,11 @@ void CheckSearchFolder(const std::string& dir) {
   if (!fs::exists(dir, ec)) return;
   if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + " is not a folder");
   if (fs::exists(fs::path(dir) / "stage-0.yaml", ec) || fs::is_empty(dir, ec)) return;
+  // Another shard may be writing stage-0.yaml right now (its temporary and lock files).
+  bool only_stage0_in_progress = true;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind(".stage-0.yaml", 0) != 0) only_stage0_in_progress = false;
+  if (only_stage0_in_progress) return;
   throw std::runtime_error(dir + " is not empty and is not a gain search's folder (no stage-0.yaml): "
                            "use another -o folder");
 }

@@ -34,7 +34,7 @@ search:
     - {key: controller.gains.k_n4, low: 5.0e-7, high: 5.0e-4}
     - {key: controller.gains.k_n5, low: 7.5e-6, high: 7.5e-3}
     - {key: controller.gains.k_n6, low: 1.0e-5, high: 1.0e-1}
-  candidates: 4000
-  refine: {rounds: 2, parents: 20, children: 20, step: 0.05, shrink: 0.5}
+  candidates: 1500
+  refine: {rounds: 2, parents: 10, children: 20, step: 0.05, shrink: 0.5}
   objective: max_ss_error_deg
   limits: {max_abs_u: 500, max_abs_deflection_deg: 20}

@@ -4,7 +4,7 @@
 # setting) with every J, B, K_m and link parameter theta of the true plant
 # drawn independently, uniform in [0.8, 1.2] x its value (the controller keeps
 # the nominal model). The 1000-task study of docs/sweep.md covers the first
-# 4 s; this one the whole run, with fewer samples (a 60 s task costs ~3 s CPU).
+# 4 s; this one the whole run, with fewer samples (a 60 s task costs ~3 s CPU, ~1 min wall on this loaded machine).
 # Run: rlfj sweep scenarios/sweeps/ofb_imi2_mismatch_60s.yaml -o OUT --threads 2
 name: ofb_imi2_mismatch_60s
 base: ../ofb_imi2.yaml
@@ -15,5 +15,5 @@ random:
   - {key: plant.B, distribution: uniform, low: 0.8, high: 1.2, relative: true}
   - {key: plant.K_m, distribution: uniform, low: 0.8, high: 1.2, relative: true}
   - {key: plant.theta, distribution: uniform, low: 0.8, high: 1.2, relative: true}
-samples: 100
+samples: 40
 seed: 2026
