@@ -175,3 +175,6 @@ if(RLFJ_HAVE_MPI)
 endif()
 # The gain search on the sweep engine (sweep/gain_search.h): sampling, ranking, spec checks, determinism.
 rlfj_add_test(gain_search_test SOURCES gain_search_test.cc LIBS rlfj_sweep)
+if(RLFJ_HAVE_MPI)
+  target_compile_definitions(gain_search_test PRIVATE RLFJ_HAVE_MPI=1)
+endif()

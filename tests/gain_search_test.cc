@@ -3,12 +3,13 @@
 // refinement stays in the box, the ranking follows survival, limits and the
 // objective, a bad search: block is refused with its file, line and key, and
 // a search gives the same best candidate and the same files from 1 and 2
-// threads, with the best's objective reproduced by an ordinary run of the
-// best.yaml it writes.
+// threads, 2 shards and 2 MPI ranks, with the best's objective reproduced by
+// an ordinary run of the best.yaml it writes.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -230,6 +231,56 @@ TEST(GainSearch, SameBestAndFilesFromOneAndTwoThreads) {
   const GainSearchReport again = RunGainSearch(spec, (root / "t1").string(), o);
   for (const GainSearchStage& s : again.stages) EXPECT_EQ(s.ran, 0) << s.name;
   EXPECT_EQ(again.best.task, r[0].best.task);
+  if (!::testing::Test::HasFailure()) fs::remove_all(root);
+}
+
+// Each stage is a sweep, so shards (rerun per stage, then a run without
+// --shard for the report) and 2 MPI ranks give the same files as 1 thread.
+TEST(GainSearch, ShardsAndMpiRanksGiveTheSameFiles) {
+  const fs::path root = TempDir("engines");
+  fs::create_directories(root);
+  const fs::path spec_file = root / "small.yaml";
+  std::ofstream(spec_file) << SmallSearch();
+  const GainSearchSpec spec = LoadGainSearchSpec(spec_file.string());
+  GainSearchOptions o;
+  o.sweep.threads = 1;
+  o.sweep.plots = false;
+  ASSERT_TRUE(RunGainSearch(spec, (root / "ref").string(), o).complete);
+
+  GainSearchOptions shard = o;
+  shard.sweep.shard_count = 2;
+  int rounds = 0;
+  for (bool done = false; !done && rounds < 10; ++rounds) {
+    done = true;
+    for (int i = 0; i < 2; ++i) {
+      shard.sweep.shard_index = i;
+      const GainSearchReport r = RunGainSearch(spec, (root / "shards").string(), shard);
+      EXPECT_FALSE(r.wrote_report);
+      done = done && r.complete;
+    }
+  }
+  EXPECT_EQ(rounds, 3);  // one round per stage: each needs the stage before complete
+  EXPECT_FALSE(fs::exists(root / "shards" / "search.md"));
+  const GainSearchReport merged = RunGainSearch(spec, (root / "shards").string(), o);
+  ASSERT_TRUE(merged.wrote_report);
+  for (const GainSearchStage& s : merged.stages) EXPECT_EQ(s.ran, 0) << s.name;
+  EXPECT_TRUE(fs::exists(root / "shards" / "stage-1" / "shards" / "shard-1-of-2-t0.csv"));
+
+  std::vector<std::string> engines = {"shards"};
+#ifdef RLFJ_HAVE_MPI
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe " +
+                          std::string(RLFJ_EXE) + " sweep " + spec_file.string() + " -o " + (root / "mpi").string() +
+                          " --threads 1 --no-plots >" + (root / "mpi.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << Read(root / "mpi.log");
+  EXPECT_TRUE(fs::exists(root / "mpi" / "stage-0" / "shards" / "mpi-r1-t0.csv"));
+  engines.push_back("mpi");
+#else
+  GTEST_LOG_(INFO) << "built without MPI: the mpirun case is skipped";
+#endif
+  for (const std::string& e : engines)
+    for (const char* f : {"candidates.csv", "search.md", "best.yaml", "stage-0/results.csv", "stage-1/results.csv",
+                          "confirm/results.csv"})
+      EXPECT_EQ(Read(root / e / f), Read(root / "ref" / f)) << e << ": " << f;
   if (!::testing::Test::HasFailure()) fs::remove_all(root);
 }
 
