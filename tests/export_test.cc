@@ -226,7 +226,8 @@ TEST(RenderExport, BadInputNamesFileLineAndKey) {
   input_error("planar3", "psfb", "scenarios/paper_imi2.yaml", "scenarios/paper_imi2.yaml:23: 'robot'");
   input_error("imi2", "ofb", "scenarios/paper_imi2.yaml", "scenarios/paper_imi2.yaml:25: 'controller.name'");
   input_error("imi2", "", "scenarios/rigid_pd_imi2.yaml", "controller.name");
-  input_error("puma560", "psfb", "", "has no generated psfb controller");
+  // (Every built-in robot ships PSFB and OFB since the 6/7-DOF arms got theirs,
+  // so a model-only robot is only reachable as a loadable module.)
   input_error("nosuchrobot", "psfb", "", "unknown robot");
   input_error("imi2", "", "", "--controller");
   std::string err;

@@ -35,7 +35,8 @@ TEST_P(OfbIdentities, EveryDerivedIdentityHoldsAlongTheClosedLoop) {
   EXPECT_EQ(report.checks.size(), 21u);  // 10 identities by complex step and FD, the observer's J x̃̇2 directly
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, OfbIdentities, ::testing::Values("imi2", "spong1", "planar3"),
+INSTANTIATE_TEST_SUITE_P(Robots, OfbIdentities,
+                         ::testing::Values("imi2", "spong1", "planar3", "puma560", "ur5e", "panda"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(OfbDerivation, RejectsAControllerThatUsesTheActuatorPosition) {

@@ -34,7 +34,8 @@ TEST_P(PsfbIdentities, EveryDerivedIdentityHoldsAlongTheClosedLoop) {
   std::printf("%s: worst complex-step residual %.3e\n", GetParam(), worst_cs);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, PsfbIdentities, ::testing::Values("imi2", "spong1", "planar3"),
+INSTANTIATE_TEST_SUITE_P(Robots, PsfbIdentities,
+                         ::testing::Values("imi2", "spong1", "planar3", "puma560", "ur5e", "panda"),
                          [](const auto& info) { return std::string(info.param); });
 
 // Ω1 (58) and the drift a implied by (56), written out from the paper with
