@@ -90,11 +90,21 @@ void BM_Imi2RigidPdSampled2500HzExactBdf60s(benchmark::State& state) {
   Run(state, SimulationMode::kSampledData, ControllerDiscretisation::kExact, InterSampleMethod::kBdfNewton);
 }
 
+void BM_Imi2RigidPdSampled2500HzEulerErk60s(benchmark::State& state) {
+  Run(state, SimulationMode::kSampledData, ControllerDiscretisation::kForwardEuler,
+      InterSampleMethod::kExplicitRungeKutta);
+}
+void BM_Imi2RigidPdSampled2500HzExactErk60s(benchmark::State& state) {
+  Run(state, SimulationMode::kSampledData, ControllerDiscretisation::kExact, InterSampleMethod::kExplicitRungeKutta);
+}
+
 BENCHMARK(BM_Imi2RigidPdContinuous60s)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Imi2RigidPdSampled2500HzEuler60s)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_Imi2RigidPdSampled2500HzEulerBdf60s)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_Imi2RigidPdSampled2500HzExact60s)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_Imi2RigidPdSampled2500HzExactBdf60s)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Imi2RigidPdSampled2500HzEulerErk60s)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Imi2RigidPdSampled2500HzExactErk60s)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

@@ -96,6 +96,7 @@ add_library(rlfj_sim
   accuracy_options.cc
   controller_registry.cc
   csv_log.cc
+  explicit_runge_kutta.cc
   feedforward.cc
   plant.cc
   gnuplot_quote.cc

@@ -60,12 +60,21 @@ json OptionsJson(const SimulationOptions& o) {
             {"output_at_steps", o.output_at_steps},
             {"integrator", "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian"}};
   if (o.mode == SimulationMode::kSampledData) {
-    if (o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint)
-      j["integrator"] = "CVODE Adams, fixed-point iteration (SUNNonlinSol_FixedPoint), CVodeReInit at each sample";
-    else
-      j["integrator"] =
-          "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian, CVodeReInit at each sample";
-    j["inter_sample_method"] = o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint ? "adams" : "bdf";
+    switch (o.inter_sample_method) {
+      case InterSampleMethod::kAdamsFixedPoint:
+        j["integrator"] = "CVODE Adams, fixed-point iteration (SUNNonlinSol_FixedPoint), CVodeReInit at each sample";
+        j["inter_sample_method"] = "adams";
+        break;
+      case InterSampleMethod::kBdfNewton:
+        j["integrator"] =
+            "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian, CVodeReInit at each sample";
+        j["inter_sample_method"] = "bdf";
+        break;
+      case InterSampleMethod::kExplicitRungeKutta:
+        j["integrator"] = "ARKODE ERKStep, Dormand-Prince 5(4), step size kept across samples (ERKStepReset)";
+        j["inter_sample_method"] = "erk";
+        break;
+    }
     j["sample_rate"] = o.sample_rate;
     j["controller_discretisation"] = o.discretisation == ControllerDiscretisation::kForwardEuler ? "euler" : "exact";
     j["measurement"] = {{"link_counts_per_rev", o.measurement.link_counts_per_rev},

@@ -193,10 +193,12 @@ void ReadSampledData(const YamlField& root, size_t n, SimulationOptions* o) {
     o->discretisation = root["controller_discretisation"].AsChoice({"euler", "exact"}) == "euler"
                             ? ControllerDiscretisation::kForwardEuler
                             : ControllerDiscretisation::kExact;
-  if (root["inter_sample_method"].present())
-    o->inter_sample_method = root["inter_sample_method"].AsChoice({"adams", "bdf"}) == "adams"
-                                 ? InterSampleMethod::kAdamsFixedPoint
-                                 : InterSampleMethod::kBdfNewton;
+  if (root["inter_sample_method"].present()) {
+    const std::string m = root["inter_sample_method"].AsChoice({"adams", "bdf", "erk"});
+    o->inter_sample_method = m == "adams" ? InterSampleMethod::kAdamsFixedPoint
+                             : m == "bdf" ? InterSampleMethod::kBdfNewton
+                                          : InterSampleMethod::kExplicitRungeKutta;
+  }
   if (const YamlField m = root["measurement"]; m.present()) {
     m.CheckKeys({"link_counts_per_rev", "motor_counts_per_rev", "link_noise_std", "motor_noise_std", "seed"});
     MeasurementModel& mm = o->measurement;

@@ -14,10 +14,12 @@
 #include <complex>
 #include <fmt/core.h>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
 #include "core/complex_step.h"
+#include "runtime/explicit_runge_kutta.h"
 #include "runtime/feedforward.h"
 
 namespace rlfj {
@@ -393,6 +395,68 @@ class Sensor {
   std::normal_distribution<double> normal_;
 };
 
+// The integrator of one sample period: CVODE restarted by CVodeReInit at
+// every sample, or the explicit Runge-Kutta method reset with its step size
+// kept (InterSampleMethod::kExplicitRungeKutta).
+class InterSampleIntegrator {
+ public:
+  InterSampleIntegrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o)
+      : loop_(loop) {
+    if (o.inter_sample_method == InterSampleMethod::kExplicitRungeKutta)
+      erk_.emplace(ErkRhs, loop, t0, X0, o.rtol, o.atol, o.max_steps);
+    else
+      cvode_.emplace(loop, t0, X0, o, o.inter_sample_method);
+  }
+
+  double* state() { return erk_ ? erk_->state() : cvode_->state(); }
+
+  // u (and the held samples) jumped at t, the start of a period after the first.
+  void Restart(double t, IntegratorStats* stats) {
+    if (!erk_) return cvode_->ReInit(t, stats);
+    const auto start = Clock::now();
+    erk_->Reset(t);
+    stats->reinit_seconds += Seconds(Clock::now() - start);
+    ++stats->reinits;
+  }
+
+  // Integrates to t_next exactly; a negative return is a failure (Failure()).
+  int Advance(double t_next, double* t, IntegratorStats* stats) {
+    if (erk_) {
+      const auto start = Clock::now();
+      const int flag = erk_->Advance(t_next, t);
+      stats->integrate_seconds += Seconds(Clock::now() - start);
+      return flag;
+    }
+    cvode_->SetStopTime(t_next);
+    const int flag = cvode_->Advance(t_next, t, stats);
+    cvode_->AddCounters(stats);  // CVodeReInit restarts them
+    return flag;
+  }
+
+  // The ERK counters are totals since construction: added once, at the end.
+  void AddTotals(IntegratorStats* stats) const {
+    if (!erk_) return;
+    stats->steps += erk_->steps();
+    stats->rhs_evals += erk_->rhs_evals();
+    stats->err_test_fails += erk_->err_test_fails();
+  }
+
+  std::string Failure(int flag, double t) const {
+    if (cvode_) return CvodeFailure(flag, t, *cvode_, *loop_);
+    std::string s = fmt::format("explicit Runge-Kutta failed at t = {:.9g} s: {}", t, ExplicitRungeKutta::FlagName(flag));
+    if (!loop_->error().empty()) s += "; last vector-field error: " + loop_->error();
+    return s;
+  }
+
+ private:
+  static int ErkRhs(double t, const double* x, double* x_dot, void* data) {
+    return static_cast<ClosedLoop*>(data)->Rhs(t, x, x_dot);
+  }
+  ClosedLoop* loop_;
+  std::optional<Integrator> cvode_;
+  std::optional<ExplicitRungeKutta> erk_;
+};
+
 bool AllFinite(const double* v, size_t n) {
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(v[i])) return false;
@@ -614,7 +678,7 @@ SimulationResult RunSampled(const RunContext& c) {
 
   std::vector<double> X0 = c.x_plant0;
   if (exact) X0.insert(X0.end(), x_c.begin(), x_c.end());
-  Integrator integ(&loop, o.t0, X0, o, o.inter_sample_method);
+  InterSampleIntegrator integ(&loop, o.t0, X0, o);
   RowBuilder rows(n, true);
   double* X = integ.state();
 
@@ -667,17 +731,16 @@ SimulationResult RunSampled(const RunContext& c) {
     loop.q_m_held = q_m_meas;
     if (!exact)
       for (int i = 0; i < nc; ++i) x_c[i] += (t_next - t_k) * xc_dot[i];
-    if (k > 0) integ.ReInit(t_k, &r.stats);
-    integ.SetStopTime(t_next);
+    if (k > 0) integ.Restart(t_k, &r.stats);
     double t = 0;
     const int flag = integ.Advance(t_next, &t, &r.stats);
-    integ.AddCounters(&r.stats);
     if (flag < 0) {
-      r.message = loop.stopped_by.empty() ? CvodeFailure(flag, t, integ, loop) : loop.stop_message;
+      r.message = loop.stopped_by.empty() ? integ.Failure(flag, t) : loop.stop_message;
       r.stopped_by = loop.stopped_by;
       break;
     }
   }
+  integ.AddTotals(&r.stats);
   r.stats.complex_rhs_evals = loop.complex_evals;
   return r;
 }

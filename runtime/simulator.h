@@ -39,9 +39,10 @@ enum class ControllerDiscretisation {
   kExact,
 };
 
-// The CVODE method for one sample period of sampled-data mode: the plant
-// with u held (and, for kExact, the controller state with the samples held),
-// integrated after a CVodeReInit at every sample, to the run's rtol/atol.
+// The integrator of one sample period of sampled-data mode: the plant with u
+// held (and, for kExact, the controller state with the samples held), to the
+// run's rtol/atol; the CVODE methods are restarted (CVodeReInit) at every
+// sample.
 enum class InterSampleMethod {
   // CV_ADAMS with SUNNonlinSol_FixedPoint: no Jacobian, no linear solve. The
   // default, because every CVodeReInit restarts CVODE at order 1 with a step
@@ -62,6 +63,15 @@ enum class InterSampleMethod {
   // filter, exact step: BDF 37 steps per period, Adams 66 with 9.5
   // convergence failures, and 1.3x the time.)
   kBdfNewton,
+  // ARKODE ERKStep (explicit Runge-Kutta, Dormand-Prince 5(4) pair) with its
+  // step size and error history carried across samples: at each sample the
+  // method is reset to the new u with the step it had (ExplicitRungeKutta),
+  // so no period pays a restart; where the field is not stiff at the
+  // period's scale the error control allows steps longer than T and each
+  // period is one step ending on the next sample. Needs no Jacobian. A field
+  // stiff within a period makes the step stability-limited (many short
+  // steps): use kBdfNewton there.
+  kExplicitRungeKutta,
 };
 
 // Measurement model of sampled-data mode: q̃ = Δ round(q/Δ) + n, Δ = 2π/counts,

@@ -37,6 +37,19 @@ trajectory: {type: smooth_start_envelope}
 duration: 5
 )";
 
+TEST(ScenarioTest, InterSampleMethodChoices) {
+  const std::pair<const char*, InterSampleMethod> choices[] = {{"adams", InterSampleMethod::kAdamsFixedPoint},
+                                                               {"bdf", InterSampleMethod::kBdfNewton},
+                                                               {"erk", InterSampleMethod::kExplicitRungeKutta}};
+  for (const auto& [word, method] : choices) {
+    const Scenario s = ParseScenario(std::string(kGood) + "mode: sampled\ninter_sample_method: " + word + "\n", "m.yaml");
+    EXPECT_EQ(s.options.inter_sample_method, method) << word;
+  }
+  EXPECT_EQ(ParseScenario(std::string(kGood) + "mode: sampled\n", "m.yaml").options.inter_sample_method,
+            InterSampleMethod::kAdamsFixedPoint)
+      << "the default";
+}
+
 TEST(ScenarioTest, DefaultsAndOverrides) {
   const Scenario s = ParseScenario(std::string(kGood) + R"(mode: sampled
 sample_rate: 1000

@@ -208,6 +208,13 @@ TEST(SimulatorTest, SampledLinearBdfMatchesZohRecursion) {
                      FourierTrajectory(1.0, {{0.5, {}, {}}}), 8.0);
 }
 
+TEST(SimulatorTest, SampledLinearErkMatchesZohRecursion) {
+  CheckSampledLinear(ControllerDiscretisation::kForwardEuler, InterSampleMethod::kExplicitRungeKutta,
+                     FourierTrajectory(3.0, {{0.5, {0.4}, {0.0}}}), 8.0);
+  CheckSampledLinear(ControllerDiscretisation::kExact, InterSampleMethod::kExplicitRungeKutta,
+                     FourierTrajectory(1.0, {{0.5, {}, {}}}), 8.0);
+}
+
 Scenario ShippedRigidPd(double duration) {
   Scenario s = LoadScenario("scenarios/rigid_pd_imi2.yaml");
   s.options.t_final = s.options.t0 + duration;
@@ -307,6 +314,23 @@ void CheckSampledImi2AgainstTightReference(ControllerDiscretisation disc) {
   EXPECT_GE(r.stats.jac_evals, r.stats.reinits) << "BDF/Newton forms a Jacobian after every CVodeReInit";
   ::testing::Test::RecordProperty("bdf_max_difference_rtol_10", ::testing::PrintToString(bdf_at_1e10));
   EXPECT_LE(adams_at_1e10, bdf_at_1e10);
+
+  // The explicit Runge-Kutta method with its step carried across samples, at
+  // the shipped rtol 1e-10: within the 1e-7 of the reference, no
+  // further from it than Adams, with no restart (the Euler step: one step per
+  // period, seven right-hand sides: the first stage at the new u and six).
+  // (Measured: 1.3e-9 (Euler step), 8.1e-9 (exact), at the level where Adams
+  // at 1e-12 meets the reference, i.e. the reference's own error.)
+  const double erk_at_1e10 = difference(run(InterSampleMethod::kExplicitRungeKutta, 1e-10, &r));
+  ::testing::Test::RecordProperty("erk_max_difference_rtol_10", ::testing::PrintToString(erk_at_1e10));
+  ::testing::Test::RecordProperty("erk_steps", ::testing::PrintToString(r.stats.steps));
+  EXPECT_EQ(r.stats.jac_evals, 0);
+  EXPECT_LT(erk_at_1e10, 1e-7);
+  EXPECT_LE(erk_at_1e10, adams_at_1e10);
+  if (disc == ControllerDiscretisation::kForwardEuler) {
+    EXPECT_LE(r.stats.steps, r.samples + 10) << "the step size is carried across samples";
+    EXPECT_LE(r.stats.rhs_evals, 7 * r.samples + 20);
+  }
 }
 
 TEST(SimulatorTest, SampledImi2EulerConvergesToTightReference) {
