@@ -84,3 +84,14 @@ target_include_directories(sweep_bench PRIVATE ${RLFJ_SOURCE_ROOT})
 target_compile_options(sweep_bench PRIVATE -O3)
 target_compile_definitions(sweep_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
 target_link_libraries(sweep_bench PRIVATE benchmark::benchmark rlfj_sweep)
+
+# The stiff continuous scenarios (issue 15, item 5): CVODE BDF variants,
+# ARKODE DIRK/ESDIRK and KLU on short pieces against a tight reference.
+find_package(SUNDIALS 6 REQUIRED CONFIG)
+add_executable(stiff_bench stiff_bench.cc)
+target_include_directories(stiff_bench PRIVATE ${RLFJ_SOURCE_ROOT})
+target_compile_options(stiff_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
+target_compile_definitions(stiff_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
+target_link_libraries(stiff_bench PRIVATE benchmark::benchmark rlfj_sim SUNDIALS::cvode_shared SUNDIALS::arkode_shared
+                      SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsolklu_shared
+                      SUNDIALS::sunmatrixsparse_shared SUNDIALS::nvecserial_shared)

@@ -1,16 +1,21 @@
 // Wall time of the paper-length (60 s) imi2 run under rigid_pd
 // (scenarios/rigid_pd_imi2.yaml): continuous mode, and sampled-data mode at
-// 2.5 kHz with each controller discretisation and each inter-sample CVODE
-// method (the BDF/Newton runs are the configuration used before Adams with a
-// fixed-point iteration became the default, kept as the baseline). Counters:
-// the real-time factor (simulated s per wall s), CVODE's statistics (totals,
-// and per sample period in sampled-data mode), the share of wall time inside
-// CVodeReInit, inside CVode, and in the plant's right-hand side (generated
-// model code and its n×n LU, timed on its own in the same process and
-// multiplied by CVODE's count of right-hand-side evaluations).
+// 2.5 kHz with each controller discretisation and each inter-sample method
+// (the BDF/Newton runs are the configuration used before Adams with a
+// fixed-point iteration became the default, kept as the baseline; erk is the
+// explicit Runge-Kutta method with its step carried across samples). Then
+// the shipped sampled-data PSFB, EMK and OFB scenarios as they are (Adams,
+// their default) and with erk, in the same process: compare the ratios.
+// Counters: the real-time factor (simulated s per wall s, and per CPU s of
+// the process), CVODE's (or the ERK's) statistics (totals, and per sample
+// period in sampled-data mode), the share of wall time inside CVodeReInit,
+// inside CVode, and in the plant's right-hand side (generated model code and
+// its n×n LU, timed on its own in the same process and multiplied by the
+// count of right-hand-side evaluations).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -40,19 +45,31 @@ double PlantSecondsPerCall(const rlfj::Plant& plant) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / kCalls;
 }
 
-void Run(benchmark::State& state, SimulationMode mode, ControllerDiscretisation disc, InterSampleMethod method) {
-  rlfj::Scenario s = rlfj::LoadScenario(RLFJ_SOURCE_DIR "/scenarios/rigid_pd_imi2.yaml");
-  s.options.mode = mode;
-  s.options.discretisation = disc;
-  s.options.inter_sample_method = method;
+double CpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Runs the scenario; a run that stops early (a shipped PSFB scenario that
+// diverges) is timed over the time it reached.
+void RunScenario(benchmark::State& state, const rlfj::Scenario& s) {
   const rlfj::Plant plant(*s.robot, s.plant);
   rlfj::SimulationResult r;
+  double cpu = 0;
   for (auto _ : state) {
+    const double c0 = CpuSeconds();
     r = rlfj::Simulate(plant, *s.controller, *s.trajectory, s.initial, s.options, nullptr);
-    if (!r.ok) state.SkipWithError(r.message.c_str());
+    cpu = CpuSeconds() - c0;
+    if (!r.ok && r.t_reached <= s.options.t0) state.SkipWithError(r.message.c_str());
   }
   const rlfj::IntegratorStats& st = r.stats;
-  state.counters["real_time_factor"] = (s.options.t_final - s.options.t0) / r.wall_seconds;
+  const double simulated = (r.ok ? s.options.t_final : r.t_reached) - s.options.t0;
+  state.counters["ok"] = r.ok ? 1 : 0;
+  state.counters["t_reached"] = r.ok ? s.options.t_final : r.t_reached;
+  state.counters["real_time_factor"] = simulated / r.wall_seconds;
+  state.counters["real_time_factor_cpu"] = simulated / cpu;
+  state.counters["cpu_seconds"] = cpu;
   state.counters["steps"] = static_cast<double>(st.steps);
   state.counters["rhs_evals"] = static_cast<double>(st.rhs_evals);
   state.counters["jac_evals"] = static_cast<double>(st.jac_evals);
@@ -63,7 +80,7 @@ void Run(benchmark::State& state, SimulationMode mode, ControllerDiscretisation 
   state.counters["cvode_share"] = st.integrate_seconds / r.wall_seconds;
   state.counters["plant_rhs_share"] =
       static_cast<double>(st.rhs_evals) * PlantSecondsPerCall(plant) / r.wall_seconds;
-  if (mode == SimulationMode::kSampledData) {
+  if (s.options.mode == SimulationMode::kSampledData) {
     const double periods = static_cast<double>(r.samples - 1);
     state.counters["steps_per_period"] = static_cast<double>(st.steps) / periods;
     state.counters["rhs_per_period"] = static_cast<double>(st.rhs_evals) / periods;
@@ -71,6 +88,20 @@ void Run(benchmark::State& state, SimulationMode mode, ControllerDiscretisation 
     state.counters["etf_per_period"] = static_cast<double>(st.err_test_fails) / periods;
     state.counters["us_per_reinit"] = 1e6 * st.reinit_seconds / static_cast<double>(st.reinits);
   }
+}
+
+void Run(benchmark::State& state, SimulationMode mode, ControllerDiscretisation disc, InterSampleMethod method) {
+  rlfj::Scenario s = rlfj::LoadScenario(RLFJ_SOURCE_DIR "/scenarios/rigid_pd_imi2.yaml");
+  s.options.mode = mode;
+  s.options.discretisation = disc;
+  s.options.inter_sample_method = method;
+  RunScenario(state, s);
+}
+
+void Shipped(benchmark::State& state, const char* name, InterSampleMethod method) {
+  rlfj::Scenario s = rlfj::LoadScenario(std::string(RLFJ_SOURCE_DIR "/scenarios/") + name + ".yaml");
+  s.options.inter_sample_method = method;
+  RunScenario(state, s);
 }
 
 void BM_Imi2RigidPdContinuous60s(benchmark::State& state) {
@@ -105,6 +136,21 @@ BENCHMARK(BM_Imi2RigidPdSampled2500HzExact60s)->Unit(benchmark::kMillisecond)->I
 BENCHMARK(BM_Imi2RigidPdSampled2500HzExactBdf60s)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_Imi2RigidPdSampled2500HzEulerErk60s)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_Imi2RigidPdSampled2500HzExactErk60s)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The shipped sampled-data scenarios (60 s each; paper_imi2 and
+// paper_imi2_tuned diverge before the end and are timed to where they stop).
+#define RLFJ_SHIPPED(name)                                                                                   \
+  void BM_##name##Adams(benchmark::State& state) { Shipped(state, #name, InterSampleMethod::kAdamsFixedPoint); } \
+  void BM_##name##Erk(benchmark::State& state) { Shipped(state, #name, InterSampleMethod::kExplicitRungeKutta); } \
+  BENCHMARK(BM_##name##Adams)->Unit(benchmark::kMillisecond)->Iterations(1);                                   \
+  BENCHMARK(BM_##name##Erk)->Unit(benchmark::kMillisecond)->Iterations(2)
+RLFJ_SHIPPED(paper_imi2_rigid_pd);
+RLFJ_SHIPPED(ofb_imi2);
+RLFJ_SHIPPED(paper_imi2);
+RLFJ_SHIPPED(paper_imi2_tuned);
+RLFJ_SHIPPED(paper_imi2_tuned_emk);
+RLFJ_SHIPPED(psfb_imi2_30khz);
+#undef RLFJ_SHIPPED
 
 }  // namespace
 

@@ -52,8 +52,10 @@ class ClosedLoop {
   // smaller step) on a controller status error or a non-finite value, with
   // the reason kept in error().
   int Rhs(double t, const double* X, double* X_dot) {
-    if (stalled_) return -1;
-    if (WallTimeExceeded(t)) return -1;
+    if (stalled_ || !stopped_by.empty()) return -1;
+    // The clock costs a third of the plant's right-hand side: read it on the
+    // first call and every 64th.
+    if (rhs_calls_++ % 64 == 0 && WallTimeExceeded(t)) return -1;
     if (UsesTrajectory()) trajectory_.Evaluate(t, &jet_);
     if (!Field(t, jet_, X, X_dot, &u_, &xc_dot_)) return 1;
     for (int i = 0; i < size(); ++i)
@@ -95,8 +97,8 @@ class ClosedLoop {
     start_ = start;
   }
   // Whether stop_when.max_wall_seconds has passed; the first time, sets
-  // stop_message and stopped_by. (Checked at every vector-field evaluation,
-  // because one output interval of a blow-up can take minutes.)
+  // stop_message and stopped_by. (Checked in the vector field, every 64th
+  // evaluation, because one output interval of a blow-up can take minutes.)
   bool WallTimeExceeded(double t) {
     if (!stopped_by.empty()) return true;
     if (Seconds(Clock::now() - start_) <= guard_.max_wall_seconds) return false;
@@ -186,6 +188,7 @@ class ClosedLoop {
   const bool integrate_controller_, held_;
   std::string error_;
   bool status_error_ = false, stalled_ = false;
+  long rhs_calls_ = 0;
   StopWhen guard_;
   Clock::time_point start_ = Clock::now();
   // Scratch, reused across calls.
@@ -413,20 +416,15 @@ class InterSampleIntegrator {
   // u (and the held samples) jumped at t, the start of a period after the first.
   void Restart(double t, IntegratorStats* stats) {
     if (!erk_) return cvode_->ReInit(t, stats);
-    const auto start = Clock::now();
     erk_->Reset(t);
-    stats->reinit_seconds += Seconds(Clock::now() - start);
     ++stats->reinits;
   }
 
   // Integrates to t_next exactly; a negative return is a failure (Failure()).
+  // (The ERK path is not timed: a period costs about as much as reading the
+  // clock twice; reinit_seconds and integrate_seconds stay 0.)
   int Advance(double t_next, double* t, IntegratorStats* stats) {
-    if (erk_) {
-      const auto start = Clock::now();
-      const int flag = erk_->Advance(t_next, t);
-      stats->integrate_seconds += Seconds(Clock::now() - start);
-      return flag;
-    }
+    if (erk_) return erk_->Advance(t_next, t);
     cvode_->SetStopTime(t_next);
     const int flag = cvode_->Advance(t_next, t, stats);
     cvode_->AddCounters(stats);  // CVodeReInit restarts them

@@ -92,7 +92,7 @@ struct MeasurementModel {
 // exceeded. Continuous mode checks |u| and |e| at every CVODE step (as root
 // functions, so the stop is at the crossing, not at the next log row);
 // sampled-data mode at every sample; the wall time is checked at every
-// vector-field evaluation. The defaults are far above what a run that tracks
+// 64th vector-field evaluation. The defaults are far above what a run that tracks
 // needs (README: the shipped runs peak below 1e6 N m) and stop a blow-up
 // before CVODE spends minutes in it.
 struct StopWhen {
@@ -158,9 +158,9 @@ struct IntegratorStats {
   long nonlin_conv_fails = 0;
   long lin_setups = 0;
   long guard_evals = 0;          // evaluations of the divergence guard's root functions (continuous mode)
-  long reinits = 0;              // CVodeReInit calls (one per sample period)
-  double reinit_seconds = 0;     // wall time inside CVodeReInit
-  double integrate_seconds = 0;  // wall time inside CVode
+  long reinits = 0;              // CVodeReInit (or ExplicitRungeKutta::Reset) calls, one per sample period
+  double reinit_seconds = 0;     // wall time inside CVodeReInit (not measured for kExplicitRungeKutta)
+  double integrate_seconds = 0;  // wall time inside CVode (not measured for kExplicitRungeKutta)
 };
 
 struct SimulationResult {
