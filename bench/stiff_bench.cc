@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -77,6 +78,8 @@ struct Loop {
   rlfj::Plant plant;
   int n, nc, N;
   long complex_evals = 0;
+  std::vector<bool> pattern;  // column-major structural nonzeros (and the diagonal)
+  long outside_pattern = 0;   // nonzeros met outside it (there are none if it is right)
 
   template <typename S>
   void Field(double t, const rlfj::TrajectoryJet<S>& jet, const S* X, S* X_dot) const {
@@ -127,9 +130,9 @@ int DenseJacFn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_V
   static_cast<Loop*>(data)->Jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));
   return 0;
 }
-// Sparse (CSC) Jacobian: the dense complex-step columns compressed (the
-// pattern is what the colouring counter measures; the cost compared here is
-// the linear solver's).
+// Sparse (CSC) Jacobian on the structural pattern loop->pattern: the dense
+// complex-step columns compressed (the cost compared here is the linear
+// solver's; the colouring counter says what a coloured Jacobian would save).
 int SparseJacFn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
   auto* loop = static_cast<Loop*>(data);
   const int N = loop->N;
@@ -142,9 +145,10 @@ int SparseJacFn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_
   for (int j = 0; j < N; ++j) {
     colptrs[j] = nz;
     for (int i = 0; i < N; ++i)
-      if (D[j * N + i] != 0 || i == j) {
-        if (nz >= SUNSparseMatrix_NNZ(J)) return -1;
+      if (loop->pattern[j * N + i]) {
         rows[nz] = i, vals[nz] = D[j * N + i], ++nz;
+      } else if (D[j * N + i] != 0) {
+        ++loop->outside_pattern;
       }
   }
   colptrs[N] = nz;
@@ -163,15 +167,30 @@ struct Sparsity {
   long nnz = 0, colours = 0;
 };
 
+// The structural pattern: the union of the Jacobian's nonzeros at X and at
+// three states perturbed by up to 50 % of each state's magnitude (+ 0.1).
 Sparsity MeasureSparsity(Loop* loop, double t, const std::vector<double>& X) {
   const int N = loop->N;
   std::vector<double> D(static_cast<size_t>(N) * N);
-  loop->Jacobian(t, X.data(), D.data());
+  loop->pattern.assign(static_cast<size_t>(N) * N, false);
+  for (int j = 0; j < N; ++j) loop->pattern[j * N + j] = true;
+  unsigned seed = 12345;
+  for (int trial = 0; trial < 4; ++trial) {
+    std::vector<double> Xp = X;
+    if (trial > 0)
+      for (double& v : Xp) {
+        seed = seed * 1103515245u + 12345u;
+        v += (static_cast<double>(seed % 2001) / 1000.0 - 1.0) * (0.5 * std::abs(v) + 0.1);
+      }
+    loop->Jacobian(t, Xp.data(), D.data());
+    for (size_t k = 0; k < D.size(); ++k)
+      if (D[k] != 0) loop->pattern[k] = true;
+  }
   Sparsity s;
   std::vector<std::vector<int>> col_rows(static_cast<size_t>(N));
   for (int j = 0; j < N; ++j)
     for (int i = 0; i < N; ++i)
-      if (D[j * N + i] != 0) ++s.nnz, col_rows[j].push_back(i);
+      if (loop->pattern[j * N + i]) ++s.nnz, col_rows[j].push_back(i);
   // Greedy colouring: columns sharing no row go in one group.
   std::vector<std::vector<bool>> used;
   for (int j = 0; j < N; ++j) {
@@ -193,7 +212,7 @@ Result Integrate(Loop* loop, Method m, int dirk_table, double t0, double L, doub
   N_Vector y = N_VNew_Serial(N, ctx);
   for (int i = 0; i < N; ++i) NV_Ith_S(y, i) = X0[i];
   const bool klu = m == Method::kCvodeBdfKlu;
-  SUNMatrix A = klu ? SUNSparseMatrix(N, N, nnz + N, CSC_MAT, ctx) : SUNDenseMatrix(N, N, ctx);
+  SUNMatrix A = klu ? SUNSparseMatrix(N, N, nnz, CSC_MAT, ctx) : SUNDenseMatrix(N, N, ctx);
   SUNLinearSolver LS = klu ? SUNLinSol_KLU(y, A, ctx) : SUNLinSol_Dense(y, A, ctx);
   void* mem = nullptr;
   Result r;
@@ -251,6 +270,11 @@ Result Integrate(Loop* loop, Method m, int dirk_table, double t0, double L, doub
   return r;
 }
 
+// Tighter than 1e-11 the reference cannot be had: CVODE's error test fails on
+// rounding at t0 (the step underflows to 1e-15 s) on these high-gain loops.
+const double kReferenceTolerance = std::getenv("STIFF_REF_TOL") ? std::atof(std::getenv("STIFF_REF_TOL")) : 1e-11;
+const double kPiece = std::getenv("STIFF_PIECE") ? std::atof(std::getenv("STIFF_PIECE")) : 0.02;
+
 struct Case {
   std::string scenario;
   double t0, L;
@@ -273,7 +297,7 @@ Piece& GetPiece(const Case& c) {
   p.s = std::make_unique<rlfj::Scenario>(Load(c.scenario));
   p.loop = std::make_unique<Loop>(*p.s);
   p.sparsity = MeasureSparsity(p.loop.get(), c.t0, p.loop->Initial(c.t0));
-  p.ref = Integrate(p.loop.get(), Method::kCvodeBdf, 0, c.t0, c.L, 1e-12, 0);
+  p.ref = Integrate(p.loop.get(), Method::kCvodeBdf, 0, c.t0, c.L, kReferenceTolerance, 0);
   return pieces.emplace(key, std::move(p)).first->second;
 }
 
@@ -295,10 +319,12 @@ void Run(benchmark::State& state, Case c, Method m, int dirk_table) {
   state.counters["N"] = p.loop->N;
   state.counters["jac_nnz"] = static_cast<double>(p.sparsity.nnz);
   state.counters["jac_colours"] = static_cast<double>(p.sparsity.colours);
+  state.counters["outside_pattern"] = static_cast<double>(p.loop->outside_pattern);
 }
 
-const Case kDamped{"damped", 40.0, 0.02};
-const Case kVariant{"variant", 10.0, 0.02};
+double Env(const char* name, double fallback) { return std::getenv(name) ? std::atof(std::getenv(name)) : fallback; }
+const Case kDamped{"damped", Env("STIFF_T0_DAMPED", 40.0), kPiece};
+const Case kVariant{"variant", Env("STIFF_T0_VARIANT", 10.0), kPiece};
 
 #define RLFJ_STIFF(name, c, m, table)                                                   \
   void BM_##name(benchmark::State& state) { Run(state, c, m, table); }                 \

@@ -86,9 +86,16 @@ int Simulate(const std::string& scenario_path, const std::string& run_dir, bool 
   const IntegratorStats& st = r.stats;
   fmt::print("rlfj simulate: {} -> {} ({}, {:.3g} s simulated in {:.3g} s wall)\n", scenario_path, run_dir,
              r.ok ? "ok" : "FAILED", r.t_reached - s.options.t0, r.wall_seconds);
-  fmt::print("  CVODE: {} steps, {} RHS, {} Jacobians, {} error-test failures, {} convergence failures", st.steps,
-             st.rhs_evals, st.jac_evals, st.err_test_fails, st.nonlin_conv_fails);
-  if (st.reinits) fmt::print(", {} re-inits ({:.3g} s)", st.reinits, st.reinit_seconds);
+  const bool sampled = s.options.mode == SimulationMode::kSampledData;
+  const bool erk = sampled && r.inter_sample_method == InterSampleMethod::kExplicitRungeKutta;
+  if (sampled && s.options.inter_sample_method == InterSampleMethod::kAuto)
+    fmt::print("  inter_sample_method auto: rho T = {:.3g} at t0 -> {}\n", r.inter_sample_stiffness,
+               erk ? "erk" : "bdf");
+  fmt::print("  {}: {} steps, {} RHS, {} Jacobians, {} error-test failures, {} convergence failures",
+             erk ? "explicit Runge-Kutta" : "CVODE", st.steps, st.rhs_evals, st.jac_evals, st.err_test_fails,
+             st.nonlin_conv_fails);
+  if (st.reinits && erk) fmt::print(", {} resets", st.reinits);
+  if (st.reinits && !erk) fmt::print(", {} re-inits ({:.3g} s)", st.reinits, st.reinit_seconds);
   fmt::print("\n");
   if (out.has_summary)
     for (size_t i = 0; i < out.summary.joints.size(); ++i)

@@ -71,8 +71,12 @@ json OptionsJson(const SimulationOptions& o) {
         j["inter_sample_method"] = "bdf";
         break;
       case InterSampleMethod::kExplicitRungeKutta:
-        j["integrator"] = "ARKODE ERKStep, Dormand-Prince 5(4), step size kept across samples (ERKStepReset)";
+        j["integrator"] = "explicit Runge-Kutta, Dormand-Prince 5(4), step size kept across samples";
         j["inter_sample_method"] = "erk";
+        break;
+      case InterSampleMethod::kAuto:
+        j["integrator"] = "auto: explicit Runge-Kutta (erk) if rho T <= 1 at t0, else CVODE BDF (bdf)";
+        j["inter_sample_method"] = "auto";
         break;
     }
     j["sample_rate"] = o.sample_rate;
@@ -317,6 +321,13 @@ RunOutcome RunScenario(const Scenario& s, const std::string& run_dir, const RunO
   meta["wall_seconds"] = r.wall_seconds;
   meta["real_time_factor"] = r.wall_seconds > 0 ? (r.t_reached - o.t0) / r.wall_seconds : 0.0;
   meta["cvode"] = StatsJson(r);
+  if (o.mode == SimulationMode::kSampledData) {
+    const InterSampleMethod m = r.inter_sample_method;
+    meta["inter_sample_method_used"] = m == InterSampleMethod::kAdamsFixedPoint ? "adams"
+                                       : m == InterSampleMethod::kBdfNewton     ? "bdf"
+                                                                                : "erk";
+    if (o.inter_sample_method == InterSampleMethod::kAuto) meta["inter_sample_stiffness"] = r.inter_sample_stiffness;
+  }
 
   const LogTable log = ReadLogCsv(folder.Path("log.csv"));
   if (!log.rows.empty()) {

@@ -194,10 +194,11 @@ void ReadSampledData(const YamlField& root, size_t n, SimulationOptions* o) {
                             ? ControllerDiscretisation::kForwardEuler
                             : ControllerDiscretisation::kExact;
   if (root["inter_sample_method"].present()) {
-    const std::string m = root["inter_sample_method"].AsChoice({"adams", "bdf", "erk"});
+    const std::string m = root["inter_sample_method"].AsChoice({"adams", "bdf", "erk", "auto"});
     o->inter_sample_method = m == "adams" ? InterSampleMethod::kAdamsFixedPoint
                              : m == "bdf" ? InterSampleMethod::kBdfNewton
-                                          : InterSampleMethod::kExplicitRungeKutta;
+                             : m == "erk" ? InterSampleMethod::kExplicitRungeKutta
+                                          : InterSampleMethod::kAuto;
   }
   if (const YamlField m = root["measurement"]; m.present()) {
     m.CheckKeys({"link_counts_per_rev", "motor_counts_per_rev", "link_noise_std", "motor_noise_std", "seed"});

@@ -7,6 +7,9 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -70,6 +73,17 @@ class ClosedLoop {
   // is evaluated by the holomorphic extensions of the plant, trajectory and
   // controller (no differences are taken).
   int Jacobian(double t, const double* X, SUNMatrix J) {
+    return JacobianColumns(t, X, [&](int j) { return SUNDenseMatrix_Column(J, j); }) ? 0 : 1;
+  }
+  // The same into a column-major N×N array.
+  bool Jacobian(double t, const double* X, double* J) {
+    const int N = size();
+    return JacobianColumns(t, X, [&](int j) { return J + static_cast<ptrdiff_t>(j) * N; });
+  }
+
+ private:
+  template <typename ColumnFn>
+  bool JacobianColumns(double t, const double* X, ColumnFn column) {
     if (UsesTrajectory()) {
       trajectory_.Evaluate(t, &jet_);
       for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
@@ -82,12 +96,14 @@ class ClosedLoop {
       const bool ok = Field(t, jet_c_, Xc_.data(), Xc_dot_.data(), &uc_, &xc_dot_c_);
       ++complex_evals;
       Xc_[j] = X[j];
-      if (!ok) return 1;
-      double* col = SUNDenseMatrix_Column(J, j);
+      if (!ok) return false;
+      double* col = column(j);
       for (int i = 0; i < N; ++i) col[i] = Xc_dot_[i].imag() / kComplexStep;
     }
-    return 0;
+    return true;
   }
+
+ public:
 
   const std::string& error() const { return error_; }
 
@@ -403,12 +419,13 @@ class Sensor {
 // kept (InterSampleMethod::kExplicitRungeKutta).
 class InterSampleIntegrator {
  public:
-  InterSampleIntegrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o)
+  InterSampleIntegrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o,
+                        InterSampleMethod method)
       : loop_(loop) {
-    if (o.inter_sample_method == InterSampleMethod::kExplicitRungeKutta)
+    if (method == InterSampleMethod::kExplicitRungeKutta)
       erk_.emplace(ErkRhs, loop, t0, X0, o.rtol, o.atol, o.max_steps);
     else
-      cvode_.emplace(loop, t0, X0, o, o.inter_sample_method);
+      cvode_.emplace(loop, t0, X0, o, method);
   }
 
   double* state() { return erk_ ? erk_->state() : cvode_->state(); }
@@ -460,6 +477,21 @@ bool AllFinite(const double* v, size_t n) {
     if (!std::isfinite(v[i])) return false;
   return true;
 }
+
+// The spectral radius of the inter-sample field's Jacobian at (t, X) with
+// the loop's held inputs; +inf if it cannot be had (a controller error or a
+// non-finite entry: then the stiff method is the safe choice).
+double SpectralRadius(ClosedLoop* loop, double t, const std::vector<double>& X) {
+  const int N = loop->size();
+  Eigen::MatrixXd J(N, N);
+  if (!loop->Jacobian(t, X.data(), J.data()) || !J.allFinite()) return HUGE_VAL;
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(J, /*computeEigenvectors=*/false);
+  if (es.info() != Eigen::Success) return HUGE_VAL;
+  return es.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// InterSampleMethod::kAuto's threshold on ρ T.
+constexpr double kAutoMaxStiffness = 1.0;
 
 // The stop_when limits at one row (u: applied or, sampled, commanded torque;
 // e = q_d − q): on the first one exceeded, sets *message and *key.
@@ -676,7 +708,22 @@ SimulationResult RunSampled(const RunContext& c) {
 
   std::vector<double> X0 = c.x_plant0;
   if (exact) X0.insert(X0.end(), x_c.begin(), x_c.end());
-  InterSampleIntegrator integ(&loop, o.t0, X0, o);
+  r.inter_sample_method = o.inter_sample_method;
+  if (o.inter_sample_method == InterSampleMethod::kAuto) {
+    // The field of the first period: the first sample's u (saturated) and y held.
+    std::vector<double> u0(static_cast<size_t>(n)), xc_dot0(static_cast<size_t>(nc));
+    const ControllerStatus s0 =
+        c.controller.Evaluate(o.t0, jet, q_meas.data(), q_m_meas.data(), x_c.data(), u0.data(), xc_dot0.data());
+    for (int i = 0; i < n && !o.torque_limit.empty(); ++i)
+      u0[i] = std::clamp(u0[i], -o.torque_limit[i], o.torque_limit[i]);
+    loop.u_held = u0;
+    loop.q_held = q_meas;
+    loop.q_m_held = q_m_meas;
+    r.inter_sample_stiffness = s0.ok ? SpectralRadius(&loop, o.t0, X0) * T : HUGE_VAL;
+    r.inter_sample_method = r.inter_sample_stiffness <= kAutoMaxStiffness ? InterSampleMethod::kExplicitRungeKutta
+                                                                          : InterSampleMethod::kBdfNewton;
+  }
+  InterSampleIntegrator integ(&loop, o.t0, X0, o, r.inter_sample_method);
   RowBuilder rows(n, true);
   double* X = integ.state();
 

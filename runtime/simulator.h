@@ -72,6 +72,14 @@ enum class InterSampleMethod {
   // stiff within a period makes the step stability-limited (many short
   // steps): use kBdfNewton there.
   kExplicitRungeKutta,
+  // kExplicitRungeKutta where the inter-sample field is not stiff at the
+  // period's scale, kBdfNewton where it is: at t0, with the first sample's u
+  // (and y) held, the spectral radius ρ of the field's Jacobian (complex
+  // step, eigenvalues by Eigen) against the sample period T: ρ T <= 1 picks
+  // the explicit method (well inside the Dormand-Prince pair's stability
+  // region, |z| up to about 3, so one step per period is accuracy-limited,
+  // not stability-limited). SimulationResult says which was used and ρ T.
+  kAuto,
 };
 
 // Measurement model of sampled-data mode: q̃ = Δ round(q/Δ) + n, Δ = 2π/counts,
@@ -170,6 +178,10 @@ struct SimulationResult {
   std::string stopped_by;
   double t_reached = 0;  // last time at which the state is known good
   long samples = 0;      // controller samples (sampled-data mode)
+  // Sampled-data mode: the inter-sample method used (kAuto resolved), and for
+  // kAuto the stiffness it was chosen by: ρ T (see InterSampleMethod::kAuto).
+  InterSampleMethod inter_sample_method = InterSampleMethod::kAdamsFixedPoint;
+  double inter_sample_stiffness = 0;
   IntegratorStats stats;
   double wall_seconds = 0;
 };

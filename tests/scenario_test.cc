@@ -40,7 +40,8 @@ duration: 5
 TEST(ScenarioTest, InterSampleMethodChoices) {
   const std::pair<const char*, InterSampleMethod> choices[] = {{"adams", InterSampleMethod::kAdamsFixedPoint},
                                                                {"bdf", InterSampleMethod::kBdfNewton},
-                                                               {"erk", InterSampleMethod::kExplicitRungeKutta}};
+                                                               {"erk", InterSampleMethod::kExplicitRungeKutta},
+                                                               {"auto", InterSampleMethod::kAuto}};
   for (const auto& [word, method] : choices) {
     const Scenario s = ParseScenario(std::string(kGood) + "mode: sampled\ninter_sample_method: " + word + "\n", "m.yaml");
     EXPECT_EQ(s.options.inter_sample_method, method) << word;

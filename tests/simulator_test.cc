@@ -215,6 +215,52 @@ TEST(SimulatorTest, SampledLinearErkMatchesZohRecursion) {
                      FourierTrajectory(1.0, {{0.5, {}, {}}}), 8.0);
 }
 
+// inter_sample_method auto: ρ T at t0 is the spectral radius of the held
+// field's Jacobian times T. For the linear joint that field is known: with
+// u held (Euler step) it is the plant's A_p, with the exact step the filter
+// ξ̇ = (δ_k − ξ)/τ is added, decoupled (δ_k is held), eigenvalue −1/τ.
+TEST(SimulatorTest, AutoInterSampleMethodMeasuresStiffnessPerPeriod) {
+  LinearJoint lj;
+  const Plant plant(lj.robot, lj.p);
+  const double T = 1.0 / 500;
+  Eigen::Matrix4d Ap = Eigen::Matrix4d::Zero();
+  Ap(0, 1) = 1;
+  Ap(1, 0) = -lj.K / lj.I, Ap(1, 1) = -lj.fv / lj.I, Ap(1, 2) = lj.K / lj.I;
+  Ap(2, 3) = 1;
+  Ap(3, 0) = lj.K / lj.J, Ap(3, 2) = -lj.K / lj.J, Ap(3, 3) = -lj.B / lj.J;
+  const double rho_plant = Ap.eigenvalues().cwiseAbs().maxCoeff();
+  ASSERT_LT(rho_plant * T, 1.0) << "the plant must be non-stiff at this rate for the test to mean anything";
+  const FourierTrajectory traj(1.0, {{0.5, {0.4}, {0.0}}});
+  auto run = [&](ControllerDiscretisation disc, InterSampleMethod method, double tau, Recorder* rec) {
+    RigidPdGains g = lj.gains;
+    g.tau = {tau};
+    const RigidPdController controller(lj.robot, g);
+    SimulationOptions o = TightContinuous(0.2, 0.002);
+    o.mode = SimulationMode::kSampledData;
+    o.sample_rate = 1 / T;
+    o.discretisation = disc;
+    o.inter_sample_method = method;
+    const SimulationResult r = Simulate(plant, controller, traj, AtRest(1), o, rec);
+    EXPECT_TRUE(r.ok) << r.message;
+    return r;
+  };
+  Recorder auto_rec, erk_rec, bdf_rec;
+  const SimulationResult euler = run(ControllerDiscretisation::kForwardEuler, InterSampleMethod::kAuto, 0.01, &auto_rec);
+  EXPECT_NEAR(euler.inter_sample_stiffness, rho_plant * T, 1e-9 * rho_plant * T);
+  EXPECT_EQ(euler.inter_sample_method, InterSampleMethod::kExplicitRungeKutta);
+  run(ControllerDiscretisation::kForwardEuler, InterSampleMethod::kExplicitRungeKutta, 0.01, &erk_rec);
+  EXPECT_EQ(auto_rec.rows, erk_rec.rows) << "auto runs the method it picked";
+
+  const double tau = 1e-4;  // 1/τ = 1e4 1/s: ρ T = 20
+  Recorder auto_exact_rec;
+  const SimulationResult exact = run(ControllerDiscretisation::kExact, InterSampleMethod::kAuto, tau, &auto_exact_rec);
+  EXPECT_NEAR(exact.inter_sample_stiffness, std::max(rho_plant, 1 / tau) * T, 1e-9 / tau * T);
+  EXPECT_EQ(exact.inter_sample_method, InterSampleMethod::kBdfNewton);
+  EXPECT_GT(exact.stats.jac_evals, 0);
+  run(ControllerDiscretisation::kExact, InterSampleMethod::kBdfNewton, tau, &bdf_rec);
+  EXPECT_EQ(auto_exact_rec.rows, bdf_rec.rows);
+}
+
 Scenario ShippedRigidPd(double duration) {
   Scenario s = LoadScenario("scenarios/rigid_pd_imi2.yaml");
   s.options.t_final = s.options.t0 + duration;
