@@ -53,6 +53,7 @@ json OptionsJson(const SimulationOptions& o) {
             {"rtol", o.rtol},
             {"atol", o.atol},
             {"max_steps", o.max_steps},
+            {"stability_limit_detection", o.stability_limit_detection},
             {"stop_when",
              {{"max_abs_u", o.stop_when.max_abs_u},
               {"max_abs_error", o.stop_when.max_abs_error},

@@ -222,7 +222,9 @@ void ReadSampledData(const YamlField& root, size_t n, SimulationOptions* o) {
 }
 
 void ReadTolerances(const YamlField& f, SimulationOptions* o) {
-  f.CheckKeys({"rtol", "atol", "max_steps"});
+  f.CheckKeys({"rtol", "atol", "max_steps", "stability_limit_detection"});
+  if (f["stability_limit_detection"].present())
+    o->stability_limit_detection = f["stability_limit_detection"].AsBool();
   if (f["rtol"].present()) o->rtol = f["rtol"].AsDoubleIn(L::kMinRtol, L::kMaxRtol);
   if (const YamlField a = f["atol"]; a.present()) {
     if (a.node().IsSequence()) {

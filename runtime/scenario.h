@@ -50,6 +50,8 @@ namespace rlfj {
 //                                     # from the desired motion (see InitialState)
 //   tolerances: {rtol: 1e-10, atol: 1e-10, max_steps: 200000}    # atol: one value or one
 //                                     # per closed-loop state
+//                                     # stability_limit_detection: false (CVODE BDF's
+//                                     # STALD; SimulationOptions)
 //   plant:                            # overrides of the true plant (mismatch studies)
 //     theta: {t4: 0.8}                # by parameter name
 //     J: [..]                         # B, K_m likewise; one value or one per joint

@@ -283,6 +283,7 @@ class Integrator {
         LS_ = SUNLinSol_Dense(y_, A_, ctx_);
         Check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
         Check(CVodeSetJacFn(mem_, JacFn), "CVodeSetJacFn");
+        if (o.stability_limit_detection) Check(CVodeSetStabLimDet(mem_, SUNTRUE), "CVodeSetStabLimDet");
       } else {
         // m = 0: plain fixed-point iteration; Anderson acceleration would add
         // vector work to every iteration, and these converge in one or two.

@@ -134,6 +134,14 @@ struct SimulationOptions {
   // CVODE's limit on internal steps per output interval (continuous) or per
   // sample period (sampled).
   long max_steps = 200000;
+  // CVODE BDF's stability-limit detection (CVodeSetStabLimDet; continuous
+  // mode and inter_sample_method bdf): BDF of order 3-5 is not stable near
+  // the imaginary axis, and on a loop whose fast modes are lightly damped
+  // the error control alone keeps the order high and the steps tiny; the
+  // detection lowers the order instead. Off by default: it changes results
+  // at the level of the integration error, and where it helps depends on the
+  // run (docs/simulation.md, "Stiff continuous runs").
+  bool stability_limit_detection = false;
 
   // Sampled-data mode only.
   double sample_rate = 2500;  // Hz

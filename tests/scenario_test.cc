@@ -46,6 +46,9 @@ TEST(ScenarioTest, InterSampleMethodChoices) {
     const Scenario s = ParseScenario(std::string(kGood) + "mode: sampled\ninter_sample_method: " + word + "\n", "m.yaml");
     EXPECT_EQ(s.options.inter_sample_method, method) << word;
   }
+  EXPECT_TRUE(ParseScenario(std::string(kGood) + "tolerances: {stability_limit_detection: true}\n", "m.yaml")
+                  .options.stability_limit_detection);
+  EXPECT_FALSE(ParseScenario(kGood, "m.yaml").options.stability_limit_detection) << "off by default";
   EXPECT_EQ(ParseScenario(std::string(kGood) + "mode: sampled\n", "m.yaml").options.inter_sample_method,
             InterSampleMethod::kAdamsFixedPoint)
       << "the default";
@@ -139,6 +142,8 @@ TEST(ScenarioTest, BadInputNamesFileLineAndKey) {
        "expected one of"},
       {"bad inter-sample method", g + "mode: sampled\ninter_sample_method: rk4\n", 8, "inter_sample_method",
        "expected one of"},
+      {"stability-limit detection not a bool", g + "tolerances:\n  stability_limit_detection: maybe\n", 8,
+       "tolerances.stability_limit_detection", "expected true or false"},
       {"inter-sample method in continuous mode", g + "inter_sample_method: adams\n", 7, "inter_sample_method",
        "only allowed"},
       {"malformed YAML", "robot: imi2\ncontroller: {name: [\n", 3, "", "malformed YAML"},

@@ -185,6 +185,7 @@ add("scenarios", "omega_inf.yaml", s("amplitude: 1.0", "amplitude: 1.0\n  omega:
 add("scenarios", "initial_state_nan.yaml", SCEN + "initial_state: {q: [.nan, 0]}\n", "initial_state.q")
 add("scenarios", "torque_limit_overflow.yaml", SCEN + "mode: sampled\ntorque_limit: [1e400, 1]\n", "torque_limit")
 add("scenarios", "noise_huge.yaml", SCEN + "mode: sampled\nmeasurement: {link_noise_std: 1e12}\n", "measurement.link_noise_std")
+add("scenarios", "stability_limit_detection_not_bool.yaml", SCEN + "tolerances: {stability_limit_detection: 1}\n", "tolerances.stability_limit_detection")
 add("scenarios", "inter_sample_method_unknown.yaml", SCEN + "mode: sampled\ninter_sample_method: rk45\n", "inter_sample_method")
 add("scenarios", "seed_negative.yaml", SCEN + "mode: sampled\nmeasurement: {seed: -1}\n", "measurement.seed")
 add("scenarios", "steady_window_huge.yaml", SCEN + "outputs: {steady_state_window: 1e300}\n", "outputs.steady_state_window")
