@@ -224,9 +224,9 @@ std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vecto
 //
 // Sampled-data mode: at each t_k = t0 + k/f_s the controller is evaluated on
 // the quantised, noisy sample; u_k (saturated) is held; the plant (and, for
-// kExact, the controller state with the sample held) is integrated by CVODE
-// with options.inter_sample_method to t_k+1 after CVodeReInit at t_k (u
-// jumps there).
+// kExact, the controller state with the sample held) is integrated with
+// options.inter_sample_method to t_k+1: CVODE after CVodeReInit at t_k (u
+// jumps there), or the explicit Runge-Kutta method reset at t_k.
 //
 // Stops at the first CVODE failure, controller status error, non-finite
 // value or options.stop_when limit (then result.stopped_by names it, and the
