@@ -81,30 +81,6 @@ class ClosedLoop {
     return JacobianColumns(t, X, [&](int j) { return J + static_cast<ptrdiff_t>(j) * N; });
   }
 
- private:
-  template <typename ColumnFn>
-  bool JacobianColumns(double t, const double* X, ColumnFn column) {
-    if (UsesTrajectory()) {
-      trajectory_.Evaluate(t, &jet_);
-      for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
-    }
-    const int N = size();
-    Xc_.assign(X, X + N);
-    Xc_dot_.resize(static_cast<size_t>(N));
-    for (int j = 0; j < N; ++j) {
-      Xc_[j] = Complex(X[j], kComplexStep);
-      const bool ok = Field(t, jet_c_, Xc_.data(), Xc_dot_.data(), &uc_, &xc_dot_c_);
-      ++complex_evals;
-      Xc_[j] = X[j];
-      if (!ok) return false;
-      double* col = column(j);
-      for (int i = 0; i < N; ++i) col[i] = Xc_dot_[i].imag() / kComplexStep;
-    }
-    return true;
-  }
-
- public:
-
   const std::string& error() const { return error_; }
 
   // The divergence guard: limits, and when the run started.
@@ -165,6 +141,27 @@ class ClosedLoop {
   // trajectory's jet (for the chirp: exp, sin, cos and powers up to the fourth
   // derivative) would cost more than the plant itself.
   bool UsesTrajectory() const { return !held_ || integrate_controller_; }
+
+  template <typename ColumnFn>
+  bool JacobianColumns(double t, const double* X, ColumnFn column) {
+    if (UsesTrajectory()) {
+      trajectory_.Evaluate(t, &jet_);
+      for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
+    }
+    const int N = size();
+    Xc_.assign(X, X + N);
+    Xc_dot_.resize(static_cast<size_t>(N));
+    for (int j = 0; j < N; ++j) {
+      Xc_[j] = Complex(X[j], kComplexStep);
+      const bool ok = Field(t, jet_c_, Xc_.data(), Xc_dot_.data(), &uc_, &xc_dot_c_);
+      ++complex_evals;
+      Xc_[j] = X[j];
+      if (!ok) return false;
+      double* col = column(j);
+      for (int i = 0; i < N; ++i) col[i] = Xc_dot_[i].imag() / kComplexStep;
+    }
+    return true;
+  }
 
   void SetError(double t, const std::string& why) { error_ = fmt::format("t = {:.9g} s: {}", t, why); }
 
