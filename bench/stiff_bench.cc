@@ -2,9 +2,11 @@
 // for the closed loop of scenarios/paper_imi2_damped_continuous.yaml and of
 // the stabilising Table II variant (k_n2 = 0.15, k_f1 = 2, Ψ = [1.3, 3.7],
 // k = [3.05, 3.25]) on a short piece [t0, t0 + L] started on the desired
-// motion, every method at the scenarios' rtol = atol = 1e-10 against a
-// CVODE BDF reference at 1e-12 (plant states at every 1 ms: the largest
-// difference, counter max_state_error): CVODE BDF as rlfj runs it (dense LU,
+// motion (t0 = 40 s / 10 s, length 0.02 s; STIFF_T0_DAMPED, STIFF_T0_VARIANT,
+// STIFF_PIECE and STIFF_REF_TOL override them), every method at the
+// scenarios' rtol = atol = 1e-10 against a CVODE BDF reference at 1e-11
+// (plant states at every 1 ms: the largest difference, counter
+// max_state_error): CVODE BDF as rlfj runs it (dense LU,
 // complex-step Jacobian), with stability-limit detection, with max order 2,
 // with KLU on the Jacobian's sparsity; ARKODE ARKStep with L-stable DIRK /
 // ESDIRK tables (same Jacobian, dense LU). Counters: steps, RHS, Jacobians,
