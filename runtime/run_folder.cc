@@ -53,6 +53,7 @@ json OptionsJson(const SimulationOptions& o) {
             {"rtol", o.rtol},
             {"atol", o.atol},
             {"max_steps", o.max_steps},
+            {"stability_limit_detection", o.stability_limit_detection},
             {"stop_when",
              {{"max_abs_u", o.stop_when.max_abs_u},
               {"max_abs_error", o.stop_when.max_abs_error},
@@ -60,12 +61,25 @@ json OptionsJson(const SimulationOptions& o) {
             {"output_at_steps", o.output_at_steps},
             {"integrator", "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian"}};
   if (o.mode == SimulationMode::kSampledData) {
-    if (o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint)
-      j["integrator"] = "CVODE Adams, fixed-point iteration (SUNNonlinSol_FixedPoint), CVodeReInit at each sample";
-    else
-      j["integrator"] =
-          "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian, CVodeReInit at each sample";
-    j["inter_sample_method"] = o.inter_sample_method == InterSampleMethod::kAdamsFixedPoint ? "adams" : "bdf";
+    switch (o.inter_sample_method) {
+      case InterSampleMethod::kAdamsFixedPoint:
+        j["integrator"] = "CVODE Adams, fixed-point iteration (SUNNonlinSol_FixedPoint), CVodeReInit at each sample";
+        j["inter_sample_method"] = "adams";
+        break;
+      case InterSampleMethod::kBdfNewton:
+        j["integrator"] =
+            "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian, CVodeReInit at each sample";
+        j["inter_sample_method"] = "bdf";
+        break;
+      case InterSampleMethod::kExplicitRungeKutta:
+        j["integrator"] = "explicit Runge-Kutta, Dormand-Prince 5(4), step size kept across samples";
+        j["inter_sample_method"] = "erk";
+        break;
+      case InterSampleMethod::kAuto:
+        j["integrator"] = "auto: explicit Runge-Kutta (erk) if rho T <= 1 at t0, else CVODE BDF (bdf)";
+        j["inter_sample_method"] = "auto";
+        break;
+    }
     j["sample_rate"] = o.sample_rate;
     j["controller_discretisation"] = o.discretisation == ControllerDiscretisation::kForwardEuler ? "euler" : "exact";
     j["measurement"] = {{"link_counts_per_rev", o.measurement.link_counts_per_rev},
@@ -308,6 +322,13 @@ RunOutcome RunScenario(const Scenario& s, const std::string& run_dir, const RunO
   meta["wall_seconds"] = r.wall_seconds;
   meta["real_time_factor"] = r.wall_seconds > 0 ? (r.t_reached - o.t0) / r.wall_seconds : 0.0;
   meta["cvode"] = StatsJson(r);
+  if (o.mode == SimulationMode::kSampledData) {
+    const InterSampleMethod m = r.inter_sample_method;
+    meta["inter_sample_method_used"] = m == InterSampleMethod::kAdamsFixedPoint ? "adams"
+                                       : m == InterSampleMethod::kBdfNewton     ? "bdf"
+                                                                                : "erk";
+    if (o.inter_sample_method == InterSampleMethod::kAuto) meta["inter_sample_stiffness"] = r.inter_sample_stiffness;
+  }
 
   const LogTable log = ReadLogCsv(folder.Path("log.csv"));
   if (!log.rows.empty()) {

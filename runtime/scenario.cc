@@ -193,10 +193,13 @@ void ReadSampledData(const YamlField& root, size_t n, SimulationOptions* o) {
     o->discretisation = root["controller_discretisation"].AsChoice({"euler", "exact"}) == "euler"
                             ? ControllerDiscretisation::kForwardEuler
                             : ControllerDiscretisation::kExact;
-  if (root["inter_sample_method"].present())
-    o->inter_sample_method = root["inter_sample_method"].AsChoice({"adams", "bdf"}) == "adams"
-                                 ? InterSampleMethod::kAdamsFixedPoint
-                                 : InterSampleMethod::kBdfNewton;
+  if (root["inter_sample_method"].present()) {
+    const std::string m = root["inter_sample_method"].AsChoice({"adams", "bdf", "erk", "auto"});
+    o->inter_sample_method = m == "adams" ? InterSampleMethod::kAdamsFixedPoint
+                             : m == "bdf" ? InterSampleMethod::kBdfNewton
+                             : m == "erk" ? InterSampleMethod::kExplicitRungeKutta
+                                          : InterSampleMethod::kAuto;
+  }
   if (const YamlField m = root["measurement"]; m.present()) {
     m.CheckKeys({"link_counts_per_rev", "motor_counts_per_rev", "link_noise_std", "motor_noise_std", "seed"});
     MeasurementModel& mm = o->measurement;
@@ -219,7 +222,9 @@ void ReadSampledData(const YamlField& root, size_t n, SimulationOptions* o) {
 }
 
 void ReadTolerances(const YamlField& f, SimulationOptions* o) {
-  f.CheckKeys({"rtol", "atol", "max_steps"});
+  f.CheckKeys({"rtol", "atol", "max_steps", "stability_limit_detection"});
+  if (f["stability_limit_detection"].present())
+    o->stability_limit_detection = f["stability_limit_detection"].AsBool();
   if (f["rtol"].present()) o->rtol = f["rtol"].AsDoubleIn(L::kMinRtol, L::kMaxRtol);
   if (const YamlField a = f["atol"]; a.present()) {
     if (a.node().IsSequence()) {

@@ -7,6 +7,9 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,10 +17,12 @@
 #include <complex>
 #include <fmt/core.h>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
 #include "core/complex_step.h"
+#include "runtime/explicit_runge_kutta.h"
 #include "runtime/feedforward.h"
 
 namespace rlfj {
@@ -50,8 +55,10 @@ class ClosedLoop {
   // smaller step) on a controller status error or a non-finite value, with
   // the reason kept in error().
   int Rhs(double t, const double* X, double* X_dot) {
-    if (stalled_) return -1;
-    if (WallTimeExceeded(t)) return -1;
+    if (stalled_ || !stopped_by.empty()) return -1;
+    // The clock costs a third of the plant's right-hand side: read it on the
+    // first call and every 64th.
+    if (rhs_calls_++ % 64 == 0 && WallTimeExceeded(t)) return -1;
     if (UsesTrajectory()) trajectory_.Evaluate(t, &jet_);
     if (!Field(t, jet_, X, X_dot, &u_, &xc_dot_)) return 1;
     for (int i = 0; i < size(); ++i)
@@ -66,23 +73,12 @@ class ClosedLoop {
   // is evaluated by the holomorphic extensions of the plant, trajectory and
   // controller (no differences are taken).
   int Jacobian(double t, const double* X, SUNMatrix J) {
-    if (UsesTrajectory()) {
-      trajectory_.Evaluate(t, &jet_);
-      for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
-    }
+    return JacobianColumns(t, X, [&](int j) { return SUNDenseMatrix_Column(J, j); }) ? 0 : 1;
+  }
+  // The same into a column-major N×N array.
+  bool Jacobian(double t, const double* X, double* J) {
     const int N = size();
-    Xc_.assign(X, X + N);
-    Xc_dot_.resize(static_cast<size_t>(N));
-    for (int j = 0; j < N; ++j) {
-      Xc_[j] = Complex(X[j], kComplexStep);
-      const bool ok = Field(t, jet_c_, Xc_.data(), Xc_dot_.data(), &uc_, &xc_dot_c_);
-      ++complex_evals;
-      Xc_[j] = X[j];
-      if (!ok) return 1;
-      double* col = SUNDenseMatrix_Column(J, j);
-      for (int i = 0; i < N; ++i) col[i] = Xc_dot_[i].imag() / kComplexStep;
-    }
-    return 0;
+    return JacobianColumns(t, X, [&](int j) { return J + static_cast<ptrdiff_t>(j) * N; });
   }
 
   const std::string& error() const { return error_; }
@@ -93,8 +89,8 @@ class ClosedLoop {
     start_ = start;
   }
   // Whether stop_when.max_wall_seconds has passed; the first time, sets
-  // stop_message and stopped_by. (Checked at every vector-field evaluation,
-  // because one output interval of a blow-up can take minutes.)
+  // stop_message and stopped_by. (Checked in the vector field, every 64th
+  // evaluation, because one output interval of a blow-up can take minutes.)
   bool WallTimeExceeded(double t) {
     if (!stopped_by.empty()) return true;
     if (Seconds(Clock::now() - start_) <= guard_.max_wall_seconds) return false;
@@ -146,6 +142,27 @@ class ClosedLoop {
   // derivative) would cost more than the plant itself.
   bool UsesTrajectory() const { return !held_ || integrate_controller_; }
 
+  template <typename ColumnFn>
+  bool JacobianColumns(double t, const double* X, ColumnFn column) {
+    if (UsesTrajectory()) {
+      trajectory_.Evaluate(t, &jet_);
+      for (int k = 0; k < 5; ++k) jet_c_[k].assign(jet_[k].begin(), jet_[k].end());
+    }
+    const int N = size();
+    Xc_.assign(X, X + N);
+    Xc_dot_.resize(static_cast<size_t>(N));
+    for (int j = 0; j < N; ++j) {
+      Xc_[j] = Complex(X[j], kComplexStep);
+      const bool ok = Field(t, jet_c_, Xc_.data(), Xc_dot_.data(), &uc_, &xc_dot_c_);
+      ++complex_evals;
+      Xc_[j] = X[j];
+      if (!ok) return false;
+      double* col = column(j);
+      for (int i = 0; i < N; ++i) col[i] = Xc_dot_[i].imag() / kComplexStep;
+    }
+    return true;
+  }
+
   void SetError(double t, const std::string& why) { error_ = fmt::format("t = {:.9g} s: {}", t, why); }
 
   bool StatusOk(double t, const ControllerStatus& s) {
@@ -184,6 +201,7 @@ class ClosedLoop {
   const bool integrate_controller_, held_;
   std::string error_;
   bool status_error_ = false, stalled_ = false;
+  long rhs_calls_ = 0;
   StopWhen guard_;
   Clock::time_point start_ = Clock::now();
   // Scratch, reused across calls.
@@ -262,6 +280,7 @@ class Integrator {
         LS_ = SUNLinSol_Dense(y_, A_, ctx_);
         Check(CVodeSetLinearSolver(mem_, LS_, A_), "CVodeSetLinearSolver");
         Check(CVodeSetJacFn(mem_, JacFn), "CVodeSetJacFn");
+        if (o.stability_limit_detection) Check(CVodeSetStabLimDet(mem_, SUNTRUE), "CVodeSetStabLimDet");
       } else {
         // m = 0: plain fixed-point iteration; Anderson acceleration would add
         // vector work to every iteration, and these converge in one or two.
@@ -393,11 +412,84 @@ class Sensor {
   std::normal_distribution<double> normal_;
 };
 
+// The integrator of one sample period: CVODE restarted by CVodeReInit at
+// every sample, or the explicit Runge-Kutta method reset with its step size
+// kept (InterSampleMethod::kExplicitRungeKutta).
+class InterSampleIntegrator {
+ public:
+  InterSampleIntegrator(ClosedLoop* loop, double t0, const std::vector<double>& X0, const SimulationOptions& o,
+                        InterSampleMethod method)
+      : loop_(loop) {
+    if (method == InterSampleMethod::kExplicitRungeKutta)
+      erk_.emplace(ErkRhs, loop, t0, X0, o.rtol, o.atol, o.max_steps);
+    else
+      cvode_.emplace(loop, t0, X0, o, method);
+  }
+
+  double* state() { return erk_ ? erk_->state() : cvode_->state(); }
+
+  // u (and the held samples) jumped at t, the start of a period after the first.
+  void Restart(double t, IntegratorStats* stats) {
+    if (!erk_) return cvode_->ReInit(t, stats);
+    erk_->Reset(t);
+    ++stats->reinits;
+  }
+
+  // Integrates to t_next exactly; a negative return is a failure (Failure()).
+  // (The ERK path is not timed: a period costs about as much as reading the
+  // clock twice; reinit_seconds and integrate_seconds stay 0.)
+  int Advance(double t_next, double* t, IntegratorStats* stats) {
+    if (erk_) return erk_->Advance(t_next, t);
+    cvode_->SetStopTime(t_next);
+    const int flag = cvode_->Advance(t_next, t, stats);
+    cvode_->AddCounters(stats);  // CVodeReInit restarts them
+    return flag;
+  }
+
+  // The ERK counters are totals since construction: added once, at the end.
+  void AddTotals(IntegratorStats* stats) const {
+    if (!erk_) return;
+    stats->steps += erk_->steps();
+    stats->rhs_evals += erk_->rhs_evals();
+    stats->err_test_fails += erk_->err_test_fails();
+  }
+
+  std::string Failure(int flag, double t) const {
+    if (cvode_) return CvodeFailure(flag, t, *cvode_, *loop_);
+    std::string s = fmt::format("explicit Runge-Kutta failed at t = {:.9g} s: {}", t, ExplicitRungeKutta::FlagName(flag));
+    if (!loop_->error().empty()) s += "; last vector-field error: " + loop_->error();
+    return s;
+  }
+
+ private:
+  static int ErkRhs(double t, const double* x, double* x_dot, void* data) {
+    return static_cast<ClosedLoop*>(data)->Rhs(t, x, x_dot);
+  }
+  ClosedLoop* loop_;
+  std::optional<Integrator> cvode_;
+  std::optional<ExplicitRungeKutta> erk_;
+};
+
 bool AllFinite(const double* v, size_t n) {
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(v[i])) return false;
   return true;
 }
+
+// The spectral radius of the inter-sample field's Jacobian at (t, X) with
+// the loop's held inputs; +inf if it cannot be had (a controller error or a
+// non-finite entry: then the stiff method is the safe choice).
+double SpectralRadius(ClosedLoop* loop, double t, const std::vector<double>& X) {
+  const int N = loop->size();
+  Eigen::MatrixXd J(N, N);
+  if (!loop->Jacobian(t, X.data(), J.data()) || !J.allFinite()) return HUGE_VAL;
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(J, /*computeEigenvectors=*/false);
+  if (es.info() != Eigen::Success) return HUGE_VAL;
+  return es.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// InterSampleMethod::kAuto's threshold on ρ T.
+constexpr double kAutoMaxStiffness = 1.0;
 
 // The stop_when limits at one row (u: applied or, sampled, commanded torque;
 // e = q_d − q): on the first one exceeded, sets *message and *key.
@@ -614,7 +706,22 @@ SimulationResult RunSampled(const RunContext& c) {
 
   std::vector<double> X0 = c.x_plant0;
   if (exact) X0.insert(X0.end(), x_c.begin(), x_c.end());
-  Integrator integ(&loop, o.t0, X0, o, o.inter_sample_method);
+  r.inter_sample_method = o.inter_sample_method;
+  if (o.inter_sample_method == InterSampleMethod::kAuto) {
+    // The field of the first period: the first sample's u (saturated) and y held.
+    std::vector<double> u0(static_cast<size_t>(n)), xc_dot0(static_cast<size_t>(nc));
+    const ControllerStatus s0 =
+        c.controller.Evaluate(o.t0, jet, q_meas.data(), q_m_meas.data(), x_c.data(), u0.data(), xc_dot0.data());
+    for (int i = 0; i < n && !o.torque_limit.empty(); ++i)
+      u0[i] = std::clamp(u0[i], -o.torque_limit[i], o.torque_limit[i]);
+    loop.u_held = u0;
+    loop.q_held = q_meas;
+    loop.q_m_held = q_m_meas;
+    r.inter_sample_stiffness = s0.ok ? SpectralRadius(&loop, o.t0, X0) * T : HUGE_VAL;
+    r.inter_sample_method = r.inter_sample_stiffness <= kAutoMaxStiffness ? InterSampleMethod::kExplicitRungeKutta
+                                                                          : InterSampleMethod::kBdfNewton;
+  }
+  InterSampleIntegrator integ(&loop, o.t0, X0, o, r.inter_sample_method);
   RowBuilder rows(n, true);
   double* X = integ.state();
 
@@ -667,17 +774,16 @@ SimulationResult RunSampled(const RunContext& c) {
     loop.q_m_held = q_m_meas;
     if (!exact)
       for (int i = 0; i < nc; ++i) x_c[i] += (t_next - t_k) * xc_dot[i];
-    if (k > 0) integ.ReInit(t_k, &r.stats);
-    integ.SetStopTime(t_next);
+    if (k > 0) integ.Restart(t_k, &r.stats);
     double t = 0;
     const int flag = integ.Advance(t_next, &t, &r.stats);
-    integ.AddCounters(&r.stats);
     if (flag < 0) {
-      r.message = loop.stopped_by.empty() ? CvodeFailure(flag, t, integ, loop) : loop.stop_message;
+      r.message = loop.stopped_by.empty() ? integ.Failure(flag, t) : loop.stop_message;
       r.stopped_by = loop.stopped_by;
       break;
     }
   }
+  integ.AddTotals(&r.stats);
   r.stats.complex_rhs_evals = loop.complex_evals;
   return r;
 }

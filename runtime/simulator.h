@@ -39,9 +39,10 @@ enum class ControllerDiscretisation {
   kExact,
 };
 
-// The CVODE method for one sample period of sampled-data mode: the plant
-// with u held (and, for kExact, the controller state with the samples held),
-// integrated after a CVodeReInit at every sample, to the run's rtol/atol.
+// The integrator of one sample period of sampled-data mode: the plant with u
+// held (and, for kExact, the controller state with the samples held), to the
+// run's rtol/atol; the CVODE methods are restarted (CVodeReInit) at every
+// sample.
 enum class InterSampleMethod {
   // CV_ADAMS with SUNNonlinSol_FixedPoint: no Jacobian, no linear solve. The
   // default, because every CVodeReInit restarts CVODE at order 1 with a step
@@ -62,6 +63,23 @@ enum class InterSampleMethod {
   // filter, exact step: BDF 37 steps per period, Adams 66 with 9.5
   // convergence failures, and 1.3x the time.)
   kBdfNewton,
+  // ARKODE ERKStep (explicit Runge-Kutta, Dormand-Prince 5(4) pair) with its
+  // step size and error history carried across samples: at each sample the
+  // method is reset to the new u with the step it had (ExplicitRungeKutta),
+  // so no period pays a restart; where the field is not stiff at the
+  // period's scale the error control allows steps longer than T and each
+  // period is one step ending on the next sample. Needs no Jacobian. A field
+  // stiff within a period makes the step stability-limited (many short
+  // steps): use kBdfNewton there.
+  kExplicitRungeKutta,
+  // kExplicitRungeKutta where the inter-sample field is not stiff at the
+  // period's scale, kBdfNewton where it is: at t0, with the first sample's u
+  // (and y) held, the spectral radius ρ of the field's Jacobian (complex
+  // step, eigenvalues by Eigen) against the sample period T: ρ T <= 1 picks
+  // the explicit method (well inside the Dormand-Prince pair's stability
+  // region, |z| up to about 3, so one step per period is accuracy-limited,
+  // not stability-limited). SimulationResult says which was used and ρ T.
+  kAuto,
 };
 
 // Measurement model of sampled-data mode: q̃ = Δ round(q/Δ) + n, Δ = 2π/counts,
@@ -82,7 +100,7 @@ struct MeasurementModel {
 // exceeded. Continuous mode checks |u| and |e| at every CVODE step (as root
 // functions, so the stop is at the crossing, not at the next log row);
 // sampled-data mode at every sample; the wall time is checked at every
-// vector-field evaluation. The defaults are far above what a run that tracks
+// 64th vector-field evaluation. The defaults are far above what a run that tracks
 // needs (README: the shipped runs peak below 1e6 N m) and stop a blow-up
 // before CVODE spends minutes in it.
 struct StopWhen {
@@ -116,6 +134,14 @@ struct SimulationOptions {
   // CVODE's limit on internal steps per output interval (continuous) or per
   // sample period (sampled).
   long max_steps = 200000;
+  // CVODE BDF's stability-limit detection (CVodeSetStabLimDet; continuous
+  // mode and inter_sample_method bdf): BDF of order 3-5 is not stable near
+  // the imaginary axis, and on a loop whose fast modes are lightly damped
+  // the error control alone keeps the order high and the steps tiny; the
+  // detection lowers the order instead. Off by default: it changes results
+  // at the level of the integration error, and where it helps depends on the
+  // run (docs/simulation.md, "Stiff continuous runs").
+  bool stability_limit_detection = false;
 
   // Sampled-data mode only.
   double sample_rate = 2500;  // Hz
@@ -148,9 +174,9 @@ struct IntegratorStats {
   long nonlin_conv_fails = 0;
   long lin_setups = 0;
   long guard_evals = 0;          // evaluations of the divergence guard's root functions (continuous mode)
-  long reinits = 0;              // CVodeReInit calls (one per sample period)
-  double reinit_seconds = 0;     // wall time inside CVodeReInit
-  double integrate_seconds = 0;  // wall time inside CVode
+  long reinits = 0;              // CVodeReInit (or ExplicitRungeKutta::Reset) calls, one per sample period
+  double reinit_seconds = 0;     // wall time inside CVodeReInit (not measured for kExplicitRungeKutta)
+  double integrate_seconds = 0;  // wall time inside CVode (not measured for kExplicitRungeKutta)
 };
 
 struct SimulationResult {
@@ -160,6 +186,10 @@ struct SimulationResult {
   std::string stopped_by;
   double t_reached = 0;  // last time at which the state is known good
   long samples = 0;      // controller samples (sampled-data mode)
+  // Sampled-data mode: the inter-sample method used (kAuto resolved), and for
+  // kAuto the stiffness it was chosen by: ρ T (see InterSampleMethod::kAuto).
+  InterSampleMethod inter_sample_method = InterSampleMethod::kAdamsFixedPoint;
+  double inter_sample_stiffness = 0;
   IntegratorStats stats;
   double wall_seconds = 0;
 };
@@ -194,9 +224,9 @@ std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vecto
 //
 // Sampled-data mode: at each t_k = t0 + k/f_s the controller is evaluated on
 // the quantised, noisy sample; u_k (saturated) is held; the plant (and, for
-// kExact, the controller state with the sample held) is integrated by CVODE
-// with options.inter_sample_method to t_k+1 after CVodeReInit at t_k (u
-// jumps there).
+// kExact, the controller state with the sample held) is integrated with
+// options.inter_sample_method to t_k+1: CVODE after CVodeReInit at t_k (u
+// jumps there), or the explicit Runge-Kutta method reset at t_k.
 //
 // Stops at the first CVODE failure, controller status error, non-finite
 // value or options.stop_when limit (then result.stopped_by names it, and the
