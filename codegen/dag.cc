@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace rlfj::codegen {
 namespace {
@@ -99,6 +100,131 @@ GiNaC::ex Dag::Derivative(const GiNaC::ex& e, Direction& dir) {
     sum += e.diff(s) * ds;
   }
   return Add(sum);
+}
+
+namespace {
+
+using Coefficients = std::vector<GiNaC::ex>;
+
+bool Constant(const Coefficients& c) {
+  for (size_t k = 1; k < c.size(); ++k)
+    if (!c[k].is_zero()) return false;
+  return true;
+}
+
+// (a b)_k = Σ_j a_j b_{k−j}, truncated at the order of a.
+Coefficients Cauchy(const Coefficients& a, const Coefficients& b) {
+  Coefficients c(a.size(), GiNaC::ex(0));
+  for (size_t k = 0; k < a.size(); ++k)
+    for (size_t j = 0; j <= k; ++j) c[k] += a[j] * b[k - j];
+  return c;
+}
+
+}  // namespace
+
+std::vector<GiNaC::ex> Dag::Taylor(const GiNaC::ex& e, Series& s) {
+  Coefficients c = SeriesOf(e, s);
+  c[0] = e;
+  for (size_t k = 1; k < c.size(); ++k) c[k] = Add(c[k]);
+  return c;
+}
+
+std::vector<GiNaC::ex> Dag::SeriesOf(const GiNaC::ex& e, Series& s) {
+  const size_t K = static_cast<size_t>(s.order_);
+  Coefficients c(K + 1, GiNaC::ex(0));
+  c[0] = e;
+  if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) return c;
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    if (IsNode(e)) {
+      const size_t i = Index(e);
+      auto it = s.node_cache_.find(i);
+      if (it == s.node_cache_.end()) {
+        const GiNaC::ex def = definitions_[i];  // a copy: Taylor() grows definitions_
+        Coefficients d = SeriesOf(def, s);
+        d[0] = e;
+        for (size_t k = 1; k <= K; ++k) d[k] = Add(d[k]);
+        it = s.node_cache_.emplace(i, std::move(d)).first;
+      }
+      return it->second;
+    }
+    auto it = s.seeds_.find(e);
+    if (it != s.seeds_.end())
+      for (size_t k = 1; k <= K && k <= it->second.size(); ++k) c[k] = it->second[k - 1];
+    return c;
+  }
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    for (size_t i = 0; i < e.nops(); ++i) {
+      const Coefficients t = SeriesOf(e.op(i), s);
+      for (size_t k = 1; k <= K; ++k) c[k] += t[k];
+    }
+    return c;
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    Coefficients p = SeriesOf(e.op(0), s);
+    for (size_t i = 1; i < e.nops(); ++i) {
+      const Coefficients f = SeriesOf(e.op(i), s);
+      if (Constant(f))
+        for (auto& x : p) x *= f[0];
+      else
+        p = Cauchy(p, f);
+    }
+    p[0] = e;
+    return p;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const Coefficients x = SeriesOf(e.op(0), s);
+    if (Constant(x)) return c;
+    const GiNaC::ex r = e.op(1);
+    if (GiNaC::is_a<GiNaC::numeric>(r) && GiNaC::ex_to<GiNaC::numeric>(r).is_pos_integer()) {
+      Coefficients p = x;
+      for (int k = 1; k < GiNaC::ex_to<GiNaC::numeric>(r).to_int(); ++k) p = Cauchy(p, x);
+      p[0] = e;
+      return p;
+    }
+    if (!GiNaC::is_a<GiNaC::numeric>(r)) throw std::domain_error("Taylor: power with a symbolic exponent");
+    // y = x^r: k x_0 y_k = Σ_{j=1..k} (r j − (k − j)) x_j y_{k−j}.
+    for (size_t k = 1; k <= K; ++k) {
+      GiNaC::ex acc = 0;
+      for (size_t j = 1; j <= k; ++j)
+        acc += (r * static_cast<int>(j) - static_cast<int>(k - j)) * x[j] * c[k - j];
+      c[k] = Add(acc / (static_cast<int>(k) * x[0]));
+    }
+    return c;
+  }
+  if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    const Coefficients u = SeriesOf(e.op(0), s);
+    if (Constant(u)) return c;
+    if (name == "sin" || name == "cos") {
+      // s_k = (1/k) Σ j u_j c_{k−j},  c_k = −(1/k) Σ j u_j s_{k−j}.
+      Coefficients sn(K + 1), cs(K + 1);
+      sn[0] = GiNaC::sin(e.op(0));
+      cs[0] = GiNaC::cos(e.op(0));
+      for (size_t k = 1; k <= K; ++k) {
+        GiNaC::ex a = 0, b = 0;
+        for (size_t j = 1; j <= k; ++j) {
+          a += static_cast<int>(j) * u[j] * cs[k - j];
+          b -= static_cast<int>(j) * u[j] * sn[k - j];
+        }
+        sn[k] = Add(a / static_cast<int>(k));
+        cs[k] = Add(b / static_cast<int>(k));
+      }
+      Coefficients& out = name == "sin" ? sn : cs;
+      out[0] = e;
+      return out;
+    }
+    if (name == "exp") {
+      // y_k = (1/k) Σ j u_j y_{k−j}.
+      for (size_t k = 1; k <= K; ++k) {
+        GiNaC::ex a = 0;
+        for (size_t j = 1; j <= k; ++j) a += static_cast<int>(j) * u[j] * c[k - j];
+        c[k] = Add(a / static_cast<int>(k));
+      }
+      return c;
+    }
+    throw std::domain_error("Taylor: no recurrence for '" + name + "'");
+  }
+  throw std::domain_error("Taylor: cannot expand '" + ToString(e) + "'");
 }
 
 GiNaC::ex Dag::Substitute(const GiNaC::ex& e, const GiNaC::exmap& subs, std::map<size_t, GiNaC::ex>& memo) {

@@ -46,6 +46,30 @@ class Dag {
     std::map<size_t, GiNaC::ex> node_cache_;
   };
 
+  // Truncated Taylor series along a curve t -> inputs(t): input s has the
+  // coefficients seeds[s] = [s_1, ..., s_K] (s_0 is s itself, absent inputs
+  // are constant). Memoises the series of nodes.
+  class Series {
+   public:
+    Series(std::map<GiNaC::ex, std::vector<GiNaC::ex>, GiNaC::ex_is_less> seeds, int order)
+        : seeds_(std::move(seeds)), order_(order) {}
+    int order() const { return order_; }
+
+   private:
+    friend class Dag;
+    std::map<GiNaC::ex, std::vector<GiNaC::ex>, GiNaC::ex_is_less> seeds_;
+    int order_;
+    std::map<size_t, std::vector<GiNaC::ex>> node_cache_;
+  };
+
+  // Coefficients [e_0 = e, e_1, ..., e_K] of e(t) = Σ e_k t^k along `s`
+  // (so d^k e/dt^k = k! e_k), each added to the DAG. One pass through the
+  // straight-line program carries all K orders (the Cauchy product for ×,
+  // the usual recurrences for powers, sin, cos, exp), where differentiating
+  // K times would differentiate the derivative's own, larger program.
+  // Throws std::domain_error for a function it has no recurrence for.
+  std::vector<GiNaC::ex> Taylor(const GiNaC::ex& e, Series& s);
+
   // Total derivative of `e` along `dir`: Σ_s ∂e/∂s · ṡ over the symbols s of
   // e, where ṡ is the seed for inputs and the (recursively built) derivative
   // node for nodes. The result is added to the DAG.
@@ -78,6 +102,8 @@ class Dag {
   GiNaC::ex Evaluate(const GiNaC::ex& e, const GiNaC::exmap& values, std::map<size_t, GiNaC::ex>& cache) const;
 
  private:
+  std::vector<GiNaC::ex> SeriesOf(const GiNaC::ex& e, Series& s);
+
   std::vector<GiNaC::symbol> symbols_;
   std::vector<GiNaC::ex> definitions_;
   std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> index_of_symbol_;

@@ -583,8 +583,37 @@ SymbolicModel BuildModel(const PlantDescription& d, const KinematicChain& chain)
   seeds2 = seeds1;
   for (int i = 0; i < n; ++i) seeds2[m.q3[i]] = m.q4[i];
   Dag::Direction d1(seeds1), d2(seeds2);
-  for (const auto& y : m.Y) m.Y_dot.push_back(m.dag.Derivative(y, d1));
-  for (const auto& y : m.Y_dot) m.Y_ddot.push_back(m.dag.Derivative(y, d2));
+  std::vector<ex> Yd_fwd, Ydd_fwd;
+  for (const auto& y : m.Y) Yd_fwd.push_back(m.dag.Derivative(y, d1));
+  for (const auto& y : Yd_fwd) Ydd_fwd.push_back(m.dag.Derivative(y, d2));
+  // The same by truncated Taylor coefficients through the regressor's own
+  // program: q(t) = q + q̇ t + q̈ t²/2 (and likewise q̇, q̈), Ẏ = Y_1, Ÿ = 2 Y_2.
+  std::map<ex, std::vector<ex>, GiNaC::ex_is_less> series_seeds;
+  for (int i = 0; i < n; ++i) {
+    series_seeds[m.q[i]] = {m.qd[i], m.qdd[i] / 2};
+    series_seeds[m.qd[i]] = {m.qdd[i], m.q3[i] / 2};
+    series_seeds[m.qdd[i]] = {m.q3[i], m.q4[i] / 2};
+  }
+  std::vector<ex> Yd_taylor, Ydd_taylor;
+  try {
+    Dag::Series series(series_seeds, 2);
+    for (const auto& y : m.Y) {
+      const std::vector<ex> c = m.dag.Taylor(y, series);
+      Yd_taylor.push_back(c[1]);
+      Ydd_taylor.push_back(m.dag.Add(2 * c[2]));
+    }
+  } catch (const std::domain_error&) {  // a function without a recurrence: derivatives only
+    Yd_taylor.clear();
+    Ydd_taylor.clear();
+  }
+  if (Yd_taylor.empty()) {
+    m.Y_dot = Yd_fwd;
+    m.Y_ddot = Ydd_fwd;
+  } else {
+    m.Y_dot = Choose(m, "regressor_dot", {{"forward derivative", Yd_fwd}, {"taylor coefficients", Yd_taylor}});
+    m.Y_ddot = Choose(m, "regressor_ddot",
+                      {{"forward derivative of the forward derivative", Ydd_fwd}, {"taylor coefficients", Ydd_taylor}});
+  }
   if (d.printed_coriolis) {
     std::vector<ex> v;
     for (int i = 0; i < n; ++i)

@@ -44,9 +44,13 @@ void Plant::Derivative(const Scalar* x, const Scalar* u, Scalar* x_dot) const {
 
   Matrix M(n, n);
   Vector h(n), friction(n), rhs(n);
-  f.mass_matrix(q, th, M.data());
-  f.coriolis_gravity(q, qdot, th, h.data());
-  f.friction(qdot, th, friction.data());
+  if (f.evaluate_all) {  // one pass: the three share every sin/cos and subexpression
+    f.evaluate_all(q, qdot, th, M.data(), h.data(), friction.data());
+  } else {
+    f.mass_matrix(q, th, M.data());
+    f.coriolis_gravity(q, qdot, th, h.data());
+    f.friction(qdot, th, friction.data());
+  }
   for (int i = 0; i < n; ++i) {
     const Scalar spring = Scalar(parameters_.K_m[i]) * (q_m[i] - q[i]);
     rhs[i] = spring - h[i] - friction[i];

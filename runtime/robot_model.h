@@ -26,6 +26,9 @@ struct ModelFunctions {
   void (*regressor_ddot)(const Scalar* q, const Scalar* qd, const Scalar* qdd, const Scalar* q3d,
                          const Scalar* q4d, Scalar* Y_ddot) = nullptr;
   void (*base_parameters)(const Scalar* theta, Scalar* theta_b) = nullptr;
+  // M, V_m q̇ + G and F_d q̇ in one call (shared sin/cos and subexpressions).
+  void (*evaluate_all)(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* M, Scalar* h,
+                       Scalar* f) = nullptr;
   // Only for descriptions that carry a printed V_m (for comparison).
   void (*printed_coriolis_matrix)(const Scalar* q, const Scalar* qd, const Scalar* theta, Scalar* V_m) = nullptr;
 };
@@ -138,6 +141,7 @@ const RobotModel& FindRobot(std::string_view name);
     fn.regressor_dot = &ns::regressor_dot<T>;                                                 \
     fn.regressor_ddot = &ns::regressor_ddot<T>;                                               \
     fn.base_parameters = &ns::base_parameters<T>;                                             \
+    fn.evaluate_all = &ns::evaluate_all<T>;                                                   \
     fn.printed_coriolis_matrix = ns::kPrintedCoriolisMatrix<T>;                              \
     return fn;                                                                                \
   }()

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 
+#include "codegen/dag.h"
 #include "codegen/description.h"
 #include "codegen/model.h"
 #include "core/uniform.h"
@@ -38,6 +40,8 @@ TEST_P(Formulations, CandidatesAgreeAndTheSmallestIsKept) {
         v[m.q[i]] = GiNaC::numeric(rnd(-3, 3));
         v[m.qd[i]] = GiNaC::numeric(rnd(-2, 2));
         v[m.qdd[i]] = GiNaC::numeric(rnd(-2, 2));
+        v[m.q3[i]] = GiNaC::numeric(rnd(-2, 2));  // Ẏ, Ÿ
+        v[m.q4[i]] = GiNaC::numeric(rnd(-2, 2));
       }
       for (size_t j = 0; j < m.theta.size(); ++j) v[m.theta[j]] = GiNaC::numeric(rnd(-1, 1));
       std::map<size_t, ex> cache;
@@ -87,7 +91,37 @@ TEST_P(Formulations, BaseParameterCoefficientsAreExactRationals) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(SerialChains, Formulations, ::testing::Values("puma560", "planar3"),
+// Dag::Taylor against GiNaC's own series expansion of the expanded
+// expression in t (an independent computation): products, a quotient, a
+// square root, sin, cos and exp through two levels of nodes.
+TEST(Taylor, CoefficientsMatchGiNaCSeries) {
+  GiNaC::symbol x("x"), y("y"), t("t");
+  Dag dag;
+  const ex a = dag.Add(GiNaC::sin(x) * GiNaC::cos(2 * x + y));
+  const ex b = dag.Add(a * a * GiNaC::exp(y) / (1 + x * x) + GiNaC::sqrt(2 + y * y));
+  const int K = 3;
+  const GiNaC::numeric x1(3, 7), x2(-2, 5), x3(1, 3), y1(5, 11), y2(1, 2), y3(-3, 4);
+  Dag::Series along({{x, {x1, x2, x3}}, {y, {y1, y2, y3}}}, K);
+  const std::vector<ex> c = dag.Taylor(b, along);
+  ASSERT_EQ(c.size(), static_cast<size_t>(K + 1));
+  const ex curve = dag.Expand(b).subs(GiNaC::exmap{{x, x + x1 * t + x2 * t * t + x3 * t * t * t},
+                                                   {y, y + y1 * t + y2 * t * t + y3 * t * t * t}});
+  const ex reference = curve.series(t == 0, K + 1);
+  GiNaC::Digits = 30;
+  const GiNaC::exmap point{{x, GiNaC::numeric(7, 10)}, {y, GiNaC::numeric(-3, 10)}};
+  for (int k = 0; k <= K; ++k) {
+    std::map<size_t, ex> cache;
+    const double mine = GiNaC::ex_to<GiNaC::numeric>(dag.Evaluate(c[k], point, cache)).to_double();
+    const double ref = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(reference.coeff(t, k).subs(point))).to_double();
+    EXPECT_NEAR(mine, ref, 1e-14 * (1 + std::abs(ref))) << "coefficient " << k;
+  }
+  GiNaC::Digits = 17;
+  // A function without a recurrence is refused, not silently wrong.
+  Dag::Series s2({{x, {x1}}}, 1);
+  EXPECT_THROW(dag.Taylor(dag.Add(GiNaC::log(1 + x * x) * y), s2), std::domain_error);
+}
+
+INSTANTIATE_TEST_SUITE_P(SerialChains, Formulations, ::testing::Values("puma560", "planar3", "imi2"),
                          [](const auto& info) { return std::string(info.param); });
 
 }  // namespace
