@@ -50,7 +50,9 @@ struct Scaled {
 
 class Canonicalizer {
  public:
-  Canonicalizer(const Dag& dag, const std::vector<std::pair<GiNaC::symbol, std::string>>& inputs) : dag_(dag) {
+  Canonicalizer(const Dag& dag, const std::vector<std::pair<GiNaC::symbol, std::string>>& inputs,
+                bool factor_common)
+      : dag_(dag), factor_common_(factor_common) {
     for (const auto& [s, text] : inputs) inputs_.emplace(s, text);
   }
 
@@ -165,6 +167,10 @@ class Canonicalizer {
   Scaled MakeAdd(const numeric& constant, std::vector<std::pair<numeric, int>> terms) {
     if (terms.empty()) return {constant, -1};
     if (terms.size() == 1 && constant.is_zero()) return {terms[0].first, terms[0].second};
+    if (factor_common_ && constant.is_zero()) {
+      const Scaled f = FactorCommon(terms);
+      if (f.id >= 0) return f;
+    }
     std::sort(terms.begin(), terms.end(), [&](const auto& a, const auto& b) { return Less(a.second, b.second); });
     std::vector<std::pair<numeric, int>> factored;
     std::vector<char> used(terms.size(), 0);
@@ -229,6 +235,11 @@ class Canonicalizer {
           factor(f, 1);
       }
     }
+    return MakeMul(coef, exps);
+  }
+
+  // coef × Π child^k in canonical form.
+  Scaled MakeMul(const numeric& coef, const std::map<int, int>& exps) {
     std::vector<std::pair<int, int>> factors;
     for (const auto& [child, k] : exps)
       if (k != 0) factors.emplace_back(child, k);
@@ -241,6 +252,59 @@ class Canonicalizer {
     n.constant = 1;
     n.factors = std::move(factors);
     return {coef, Intern(std::move(n))};
+  }
+
+  // Child `id` as a product child^k (a leaf, sum or function is itself^1).
+  std::map<int, int> FactorsOf(int id) const {
+    const Node& n = nodes_[id];
+    std::map<int, int> f;
+    if (n.kind == Node::kMul && n.constant == 1)
+      for (const auto& [child, k] : n.factors) f[child] += k;
+    else
+      f[id] = 1;
+    return f;
+  }
+
+  // Σ c·child with a factor common to every term taken out,
+  // a·x + a·y = a·(x + y): one product for the sum instead of one per term,
+  // and the inner sum (e.g. sin q2 cos q3 + cos q2 sin q3 = sin(q2 + q3) of
+  // parallel joints) becomes one node shared wherever it recurs. Returns
+  // id −1 when the terms have no common factor.
+  Scaled FactorCommon(const std::vector<std::pair<numeric, int>>& terms) {
+    std::map<int, int> common = FactorsOf(terms[0].second);
+    for (size_t a = 1; a < terms.size() && !common.empty(); ++a) {
+      const std::map<int, int> f = FactorsOf(terms[a].second);
+      for (auto it = common.begin(); it != common.end();) {
+        const auto j = f.find(it->first);
+        if (it->second <= 0 || j == f.end() || j->second <= 0) {
+          it = common.erase(it);
+        } else {
+          it->second = std::min(it->second, j->second);
+          ++it;
+        }
+      }
+    }
+    for (auto it = common.begin(); it != common.end();) it = it->second <= 0 ? common.erase(it) : std::next(it);
+    if (common.empty()) return {0, -1};
+    numeric rest_constant = 0;
+    std::map<int, numeric> rest;
+    for (const auto& [c, child] : terms) {
+      std::map<int, int> f = FactorsOf(child);
+      for (const auto& [x, k] : common) f[x] -= k;
+      const Scaled q = MakeMul(c, f);
+      if (q.id < 0)
+        rest_constant += q.coef;
+      else
+        rest[q.id] += q.coef;
+    }
+    std::vector<std::pair<numeric, int>> rest_terms;
+    for (const auto& [child, c] : rest)
+      if (!c.is_zero()) rest_terms.emplace_back(c, child);
+    const Scaled inner = MakeAdd(rest_constant, std::move(rest_terms));
+    if (inner.id < 0) return MakeMul(inner.coef, common);
+    std::map<int, int> product = common;
+    for (const auto& [x, k] : FactorsOf(inner.id)) product[x] += k;
+    return MakeMul(inner.coef, product);
   }
 
   Scaled ConvertPow(const ex& base, const ex& exponent) {
@@ -281,6 +345,7 @@ class Canonicalizer {
   }
 
   const Dag& dag_;
+  const bool factor_common_;
   std::map<ex, std::string, GiNaC::ex_is_less> inputs_;
   std::map<size_t, Scaled> node_memo_;
   std::vector<Node> nodes_;
@@ -430,8 +495,10 @@ std::string DoubleLiteral(double v) {
   return s;
 }
 
-std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats_out) {
-  Canonicalizer canon(dag, f.inputs);
+namespace {
+
+std::string EmitCppWith(const Dag& dag, const EmitFunction& f, bool factor_common, EmitStats* stats_out) {
+  Canonicalizer canon(dag, f.inputs, factor_common);
   std::vector<Scaled> guards;
   for (const auto& g : f.guards) guards.push_back(canon.Convert(g));
   std::vector<std::vector<Scaled>> outs;
@@ -476,6 +543,20 @@ std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats_out)
   out << body.str() << "}\n";
   if (stats_out) *stats_out = stats;
   return out.str();
+}
+
+}  // namespace
+
+std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats_out) {
+  // Taking common factors out of sums saves a product per term but can split
+  // a product that other sums share; both canonical forms are emitted and
+  // the one with fewer flops is kept (the plain one on a tie).
+  EmitStats plain, all;
+  std::string a = EmitCppWith(dag, f, false, &plain);
+  std::string b = EmitCppWith(dag, f, true, &all);
+  const bool take_b = all.flops < plain.flops;
+  if (stats_out) *stats_out = take_b ? all : plain;
+  return take_b ? b : a;
 }
 
 }  // namespace rlfj::codegen

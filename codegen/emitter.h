@@ -41,7 +41,10 @@ struct EmitStats {
 // structural key that does not involve GiNaC's address-seeded hashes, the sign
 // of every sum fixed so its leading term is positive, numeric factors pulled
 // out — and common subexpressions across all outputs are shared. The text is
-// therefore a function of the mathematics only, identical on every run.
+// therefore a function of the mathematics only, identical on every run. Two
+// canonical forms are emitted, with and without factors common to every term
+// of a sum taken out (a·x + a·y = a·(x + y)), and the one with fewer flops is
+// returned (the plain one on a tie).
 std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats);
 
 // Formats a double so that it reads back exactly and always looks like a

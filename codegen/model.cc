@@ -32,7 +32,11 @@ struct RneInputs {
 // is made (the "customised" Newton–Euler of SYMORO: no work on exact zeros).
 class SerialChainBuilder {
  public:
-  SerialChainBuilder(const KinematicChain& chain, SymbolicModel& m) : chain_(chain), m_(m) {
+  // u_matrices: ω̇ × v + ω × (ω × v) as U v with U = [ω̇]× + ω ωᵀ − |ω|² 1
+  // formed once per link (SYMORO's customisation), for the link's first
+  // moments and the offset to the next origin alike.
+  SerialChainBuilder(const KinematicChain& chain, SymbolicModel& m, bool u_matrices = false)
+      : chain_(chain), m_(m), u_matrices_(u_matrices) {
     for (int i = 0; i < m.n; ++i) {
       const ChainJoint& j = chain.joints[i];
       const ex angle = m.q[i] + j.offset;
@@ -57,7 +61,30 @@ class SerialChainBuilder {
   // d_i = R_Cᵀ p_C from O_i (frame i). Returns joint torques.
   struct Motion {
     std::vector<SymVec3> w, dw, dv;  // ω_i, ω̇_i, v̇ of O_i (gravity included), frame i
+    std::vector<SymMat3> U;          // u_matrices: U_i
   };
+  static bool AllZero(const SymVec3& v) { return v[0].is_zero() && v[1].is_zero() && v[2].is_zero(); }
+  SymMat3 UMatrix(const SymVec3& w, const SymVec3& dw) {
+    SymMat3 U;
+    ex sq[3];
+    for (int a = 0; a < 3; ++a) sq[a] = m_.dag.Add(w[a] * w[a]);
+    for (int a = 0; a < 3; ++a) {
+      U[a][a] = m_.dag.Add(-(sq[(a + 1) % 3] + sq[(a + 2) % 3]));
+      for (int b = a + 1; b < 3; ++b) {
+        const ex ww = m_.dag.Add(w[a] * w[b]);
+        const ex& d = dw[3 - a - b];  // [ω̇]×: (0,1) −ω̇z, (0,2) +ω̇y, (1,2) −ω̇x
+        const int sign = (a == 0 && b == 2) ? 1 : -1;
+        U[a][b] = m_.dag.Add(ww + sign * d);
+        U[b][a] = m_.dag.Add(ww - sign * d);
+      }
+    }
+    return U;
+  }
+  // ω̇ × v + ω × (ω × v) of link i.
+  SymVec3 Accel(const Motion& mo, int i, const SymVec3& v) const {
+    if (u_matrices_) return Multiply(mo.U[i], v);
+    return Plus(Cross(mo.dw[i], v), Cross(mo.w[i], Cross(mo.w[i], v)));
+  }
   Motion Forward(const RneInputs& in) {
     const int n = m_.n;
     Motion mo;
@@ -65,6 +92,7 @@ class SerialChainBuilder {
     w.resize(n);
     dw.resize(n);
     dv.resize(n);
+    if (u_matrices_) mo.U.resize(n);
     const SymVec3 zero{ex(0), ex(0), ex(0)};
     SymVec3 w_prev = zero, dw_prev = zero, dv_prev = Scale(-1, in.gravity);
     for (int i = 0; i < n; ++i) {
@@ -74,8 +102,9 @@ class SerialChainBuilder {
       const SymVec3 wr = Node(MultiplyTransposed(R, w_prev));
       w[i] = Node(Plus(wr, Scale(in.qd[i], a)));
       dw[i] = Node(Plus(Plus(MultiplyTransposed(R, dw_prev), Scale(in.qd[i], Cross(wr, a))), Scale(in.qdd[i], a)));
-      const SymVec3 aJ = Plus(Plus(Cross(dw_prev, pA), Cross(w_prev, Cross(w_prev, pA))), dv_prev);  // O_J, frame i−1
-      dv[i] = Node(Plus(MultiplyTransposed(R, aJ), Plus(Cross(dw[i], d_[i]), Cross(w[i], Cross(w[i], d_[i])))));
+      if (u_matrices_) mo.U[i] = UMatrix(w[i], dw[i]);
+      const SymVec3 aJ = i == 0 || AllZero(pA) ? dv_prev : Plus(Accel(mo, i - 1, pA), dv_prev);  // O_J, frame i−1
+      dv[i] = Node(Plus(MultiplyTransposed(R, aJ), Accel(mo, i, d_[i])));
       w_prev = w[i];
       dw_prev = dw[i];
       dv_prev = dv[i];
@@ -199,7 +228,7 @@ class SerialChainBuilder {
       const SymMat3 I{SymVec3{t[0], t[1], t[2]}, SymVec3{t[1], t[3], t[4]}, SymVec3{t[2], t[4], t[5]}};
       const SymVec3 hvec{t[6], t[7], t[8]};
       const ex& mass = t[9];
-      const SymVec3 F = Node(Plus(Plus(Scale(mass, dv[i]), Cross(dw[i], hvec)), Cross(w[i], Cross(w[i], hvec))));
+      const SymVec3 F = Node(Plus(Scale(mass, dv[i]), Accel(motion, i, hvec)));
       const SymVec3 Iw = Node(Multiply(I, w[i]));
       const SymVec3 N = Node(Plus(Plus(Multiply(I, dw[i]), Cross(w[i], Iw)), Cross(hvec, dv[i])));
       SymVec3 f, mo;  // force on link i from link i−1; its moment about O_J (frame i)
@@ -225,6 +254,7 @@ class SerialChainBuilder {
   SymbolicModel& m_;
   std::vector<SymMat3> R_;
   std::vector<SymVec3> axis_, d_;
+  bool u_matrices_;
 };
 
 // ------------------------------------------------------------ helpers ----
@@ -478,6 +508,7 @@ SymbolicModel BuildModel(const PlantDescription& d, const KinematicChain& chain)
   const int n = m.n;
   const std::vector<ex> zeros(n, ex(0));
   std::vector<ex> b_rne_full;   // serial chain: Newton–Euler with (q̇, q̈, g)
+  std::vector<ex> u_rne_full;   // the same with U matrices
   std::vector<ex> Y_link_full;  // serial chain: the regressor link by link
   // Serial chain: outputs rewritten in base parameters (θ_S → θ_b, the rest → 0).
   GiNaC::exmap grouped;
@@ -525,9 +556,16 @@ SymbolicModel BuildModel(const PlantDescription& d, const KinematicChain& chain)
                   {"∂/∂q̈ newton_euler, base parameters", in_base(M_ne)},
                   {"composite_rigid_body, base parameters", in_base(M_crb)}});
     const std::vector<ex> h_ne = b.Rne({Sym(m.qd), zeros, g}), G_ne = b.Rne({zeros, zeros, g});
-    m.h = Choose(m, "coriolis_gravity", {{"newton_euler", h_ne}, {"newton_euler, base parameters", in_base(h_ne)}});
+    SerialChainBuilder bu(chain, m, /*u_matrices=*/true);
+    const std::vector<ex> h_u = bu.Rne({Sym(m.qd), zeros, g});
+    m.h = Choose(m, "coriolis_gravity",
+                 {{"newton_euler", h_ne},
+                  {"newton_euler, base parameters", in_base(h_ne)},
+                  {"newton_euler with U matrices", h_u},
+                  {"newton_euler with U matrices, base parameters", in_base(h_u)}});
     m.G = Choose(m, "gravity", {{"newton_euler", G_ne}, {"newton_euler, base parameters", in_base(G_ne)}});
     b_rne_full = b.Rne({Sym(m.qd), Sym(m.qdd), g});
+    u_rne_full = bu.Rne({Sym(m.qd), Sym(m.qdd), g});
     BuildCoriolis(m);
   }
   std::vector<ex> tau_composed;
@@ -563,13 +601,16 @@ SymbolicModel BuildModel(const PlantDescription& d, const KinematicChain& chain)
     // Customised Newton–Euler in one pass with (q̇, q̈, g), against the sum of
     // the M and h passes.
     const std::vector<ex> ne = b_rne_full;
-    std::vector<ex> tau_ne;
+    std::vector<ex> tau_ne, tau_u;
     for (int i = 0; i < n; ++i) tau_ne.push_back(m.dag.Add(ne[i] + m.F_d_qd[i]));
+    for (int i = 0; i < n; ++i) tau_u.push_back(m.dag.Add(u_rne_full[i] + m.F_d_qd[i]));
     const std::vector<ex> Y_ne = regressor_of(tau_ne);
     m.tau = Choose(m, "inverse_dynamics",
                    {{"M q̈ + (V_m q̇ + G) + F_d q̇", tau_composed},
                     {"newton_euler", tau_ne},
-                    {"newton_euler, base parameters", in_base(tau_ne)}});
+                    {"newton_euler, base parameters", in_base(tau_ne)},
+                    {"newton_euler with U matrices", tau_u},
+                    {"newton_euler with U matrices, base parameters", in_base(tau_u)}});
     m.Y = Choose(m, "regressor",
                  {{"∂/∂θ newton_euler", base_columns(Y_ne)},
                   {"link by link (joint screws in link frames)", base_columns(Y_link_full)}});

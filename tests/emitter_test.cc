@@ -67,6 +67,22 @@ TEST(Emitter, FactorsCoefficientsThatAgreeUpToSign) {
   EXPECT_EQ(st.flops, 5u) << s;  // 2 sums inside, 1 product, 1 product by 2, 1 sum outside
 }
 
+TEST(Emitter, TakesFactorsCommonToEveryTermOutOfASum) {
+  // x·s1·c2 + x·c1·s2 = x·(s1·c2 + c1·s2): the inner sum (sin(q1 + q2), as
+  // for two parallel joints) is then the very node of the second output.
+  symbol x("x"), q1("q1"), q2("q2");
+  Dag dag;
+  const ex s1 = dag.Add(GiNaC::sin(q1)), c1 = dag.Add(GiNaC::cos(q1));
+  const ex s2 = dag.Add(GiNaC::sin(q2)), c2 = dag.Add(GiNaC::cos(q2));
+  EmitFunction f{"f", "test", {"x", "out"}, {}, {{"out", {dag.Add(x * s1 * c2 + x * c1 * s2), dag.Add(s1 * c2 + c1 * s2)}}}, {}};
+  for (const auto& [i, sym] : {std::pair{0, x}, std::pair{1, q1}, std::pair{2, q2}})
+    f.inputs.emplace_back(sym, "x[" + std::to_string(i) + "]");
+  EmitStats st;
+  const std::string s = EmitCpp(dag, f, &st);
+  // 4 sin/cos, the shared sum 3, one product by x (each term by itself: 12).
+  EXPECT_EQ(st.flops, 8u) << s;
+}
+
 TEST(Emitter, DoubleLiteralsRoundTrip) {
   for (double v : {0.1, 1.0 / 3.0, -2.5, 150.0, 1e-300, 6.02214076e23}) {
     const std::string s = DoubleLiteral(v);

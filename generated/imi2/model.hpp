@@ -74,7 +74,7 @@ RLFJ_GENERATED_NOINLINE void coriolis_gravity(const Scalar* q, const Scalar* qd,
   (void)qd;
   (void)theta;
   const Scalar t0 = sin(q[1]);
-  h[0] = -((qd[1]*((qd[0]*theta[2]*t0) + (qd[1]*theta[2]*t0))) + (qd[0]*qd[1]*theta[2]*t0));
+  h[0] = -(qd[1]*theta[2]*t0*(qd[0] + (qd[0] + qd[1])));
   h[1] = qd[0]*qd[0]*theta[2]*t0;
 }
 
@@ -99,7 +99,7 @@ RLFJ_GENERATED_NOINLINE void inverse_dynamics(const Scalar* q, const Scalar* qd,
   const Scalar t0 = theta[2]*cos(q[1]);
   const Scalar t1 = theta[1] + t0;
   const Scalar t2 = sin(q[1]);
-  tau[0] = (qdd[0]*(theta[0] + 2.0*t0)) + (qdd[1]*t1) - (qd[1]*((qd[0]*theta[2]*t2) + (qd[1]*theta[2]*t2))) + (qd[0]*theta[3]) - (qd[0]*qd[1]*theta[2]*t2);
+  tau[0] = (qdd[0]*(theta[0] + 2.0*t0)) + (qdd[1]*t1) - (qd[1]*theta[2]*t2*(qd[0] + (qd[0] + qd[1]))) + (qd[0]*theta[3]);
   tau[1] = (qdd[0]*t1) + (qd[0]*qd[0]*theta[2]*t2) + (qdd[1]*theta[1]) + (qd[1]*theta[4]);
 }
 
@@ -113,15 +113,15 @@ RLFJ_GENERATED_NOINLINE void regressor(const Scalar* q, const Scalar* qd, const 
   (void)qdd;
   Y[0] = qdd[0];
   Y[1] = qdd[1];
-  const Scalar t0 = sin(q[1]);
-  const Scalar t1 = cos(q[1]);
-  const Scalar t2 = qdd[0]*t1;
-  Y[2] = -((qd[1]*((qd[1]*t0) + (qd[0]*t0))) - 2.0*t2 - (qdd[1]*t1) + (qd[0]*qd[1]*t0));
+  const Scalar t0 = cos(q[1]);
+  const Scalar t1 = qdd[0]*t0;
+  const Scalar t2 = sin(q[1]);
+  Y[2] = 2.0*t1 + (qdd[1]*t0) - (qd[1]*t2*(qd[0] + (qd[0] + qd[1])));
   Y[3] = qd[0];
   Y[4] = Scalar(0.0);
   Y[5] = Scalar(0.0);
   Y[6] = qdd[0] + qdd[1];
-  Y[7] = (qd[0]*qd[0]*t0) + t2;
+  Y[7] = (qd[0]*qd[0]*t2) + t1;
   Y[8] = Scalar(0.0);
   Y[9] = qd[1];
 }
@@ -137,20 +137,20 @@ RLFJ_GENERATED_NOINLINE void regressor_dot(const Scalar* q, const Scalar* qd, co
   (void)q3d;
   Y_dot[0] = q3d[0];
   Y_dot[1] = q3d[1];
-  const Scalar t0 = sin(q[1]);
-  const Scalar t1 = cos(q[1]);
-  const Scalar t2 = q3d[0]*t1;
-  const Scalar t3 = qd[1]*qd[1]*t1;
-  const Scalar t4 = qdd[0]*t0;
-  const Scalar t5 = qd[0]*qd[1]*t1;
-  const Scalar t6 = qdd[1]*t0;
-  const Scalar t7 = qd[1]*qdd[0]*t0;
-  Y_dot[2] = -((qdd[1]*((qd[1]*t0) + (qd[0]*t0))) - 2.0*t2 + (qd[1]*(t3 + t4 + t5 + t6)) + (qd[0]*(t3 + t6)) + 3.0*t7 - (q3d[1]*t1) + (qd[1]*qdd[1]*t0));
+  const Scalar t0 = cos(q[1]);
+  const Scalar t1 = q3d[0]*t0;
+  const Scalar t2 = qd[1]*qd[1]*t0;
+  const Scalar t3 = sin(q[1]);
+  const Scalar t4 = qdd[0]*t3;
+  const Scalar t5 = qd[0]*qd[1]*t0;
+  const Scalar t6 = qdd[1]*t3;
+  const Scalar t7 = qd[1]*qdd[0]*t3;
+  Y_dot[2] = 2.0*t1 - (qd[1]*(t2 + t4 + t5 + t6)) - (qdd[1]*t3*(qd[0] + qd[1])) - (qd[0]*(t2 + t6)) - 3.0*t7 + (q3d[1]*t0) - (qd[1]*qdd[1]*t3);
   Y_dot[3] = qdd[0];
   Y_dot[4] = Scalar(0.0);
   Y_dot[5] = Scalar(0.0);
   Y_dot[6] = q3d[0] + q3d[1];
-  Y_dot[7] = t2 + (qd[0]*qdd[0]*t0) + (qd[0]*(t4 + t5)) - t7;
+  Y_dot[7] = t1 + (qd[0]*((t4 + t5) + t4)) - t7;
   Y_dot[8] = Scalar(0.0);
   Y_dot[9] = qdd[1];
 }
@@ -221,7 +221,7 @@ RLFJ_GENERATED_NOINLINE void evaluate_all(const Scalar* q, const Scalar* qd, con
   M[2] = t1;
   M[3] = theta[1];
   const Scalar t2 = sin(q[1]);
-  h[0] = -((qd[1]*((qd[0]*theta[2]*t2) + (qd[1]*theta[2]*t2))) + (qd[0]*qd[1]*theta[2]*t2));
+  h[0] = -(qd[1]*theta[2]*t2*(qd[0] + (qd[0] + qd[1])));
   h[1] = qd[0]*qd[0]*theta[2]*t2;
   f[0] = qd[0]*theta[3];
   f[1] = qd[1]*theta[4];

@@ -72,9 +72,10 @@ RLFJ_GENERATED_NOINLINE void coriolis_gravity(const Scalar* q, const Scalar* qd,
   (void)q;
   (void)qd;
   (void)theta;
-  const Scalar t0 = sin(q[1]);
-  h[0] = -((qd[1]*(0.5*(qd[0]*theta[2]*t0) + (qd[1]*theta[3]*t0))) + 0.5*(qd[0]*qd[1]*theta[2]*t0));
-  h[1] = 0.5*(qd[0]*qd[0]*theta[2]*t0);
+  const Scalar t0 = qd[0]*theta[2];
+  const Scalar t1 = sin(q[1]);
+  h[0] = -(qd[1]*((0.5*t0 + (qd[1]*theta[3])) + 0.5*t0)*t1);
+  h[1] = 0.5*(qd[0]*qd[0]*theta[2]*t1);
 }
 
 // F_d q̇.
@@ -95,11 +96,12 @@ RLFJ_GENERATED_NOINLINE void inverse_dynamics(const Scalar* q, const Scalar* qd,
   (void)qd;
   (void)qdd;
   (void)theta;
-  const Scalar t0 = sin(q[1]);
-  const Scalar t1 = cos(q[1]);
-  const Scalar t2 = theta[1] + (theta[3]*t1);
-  tau[0] = -((qd[1]*(0.5*(qd[0]*theta[2]*t0) + (qd[1]*theta[3]*t0))) - (qdd[0]*(theta[0] + (theta[2]*t1))) - (qd[0]*theta[4]) + 0.5*(qd[0]*qd[1]*theta[2]*t0) - (qdd[1]*t2));
-  tau[1] = 0.5*(qd[0]*qd[0]*theta[2]*t0) + (qdd[1]*theta[1]) + (qdd[0]*t2) + (qd[1]*theta[5]);
+  const Scalar t0 = qd[0]*theta[2];
+  const Scalar t1 = sin(q[1]);
+  const Scalar t2 = cos(q[1]);
+  const Scalar t3 = theta[1] + (theta[3]*t2);
+  tau[0] = -((qd[1]*((0.5*t0 + (qd[1]*theta[3])) + 0.5*t0)*t1) - (qdd[0]*(theta[0] + (theta[2]*t2))) - (qd[0]*theta[4]) - (qdd[1]*t3));
+  tau[1] = 0.5*(qd[0]*qd[0]*theta[2]*t1) + (qdd[1]*theta[1]) + (qdd[0]*t3) + (qd[1]*theta[5]);
 }
 
 // Y(q, q̇, q̈), row-major n×p_b: Y θ_b = M q̈ + V_m q̇ + G + F_d q̇ (eq. 4).
@@ -141,17 +143,19 @@ RLFJ_GENERATED_NOINLINE void regressor_dot(const Scalar* q, const Scalar* qd, co
   const Scalar t0 = cos(q[1]);
   const Scalar t1 = q3d[0]*t0;
   const Scalar t2 = sin(q[1]);
-  const Scalar t3 = (qd[1]*qd[1]*t0) + (qdd[1]*t2);
-  const Scalar t4 = (qdd[0]*t2) + (qd[0]*qd[1]*t0);
-  const Scalar t5 = qd[1]*qdd[0]*t2;
-  Y_dot[2] = t1 - 0.5*((qd[0]*qdd[1]*t2) + (qd[0]*t3) + (qd[1]*t4)) - 1.5*t5;
-  Y_dot[3] = -((qd[1]*t3) - (q3d[1]*t0) + 2.0*(qd[1]*qdd[1]*t2));
+  const Scalar t3 = qdd[1]*t2;
+  const Scalar t4 = (qd[1]*qd[1]*t0) + t3;
+  const Scalar t5 = qdd[0]*t2;
+  const Scalar t6 = t5 + (qd[0]*qd[1]*t0);
+  const Scalar t7 = qd[1]*qdd[0]*t2;
+  Y_dot[2] = t1 - 0.5*((qd[0]*qdd[1]*t2) + (qd[0]*t4) + (qd[1]*t6)) - 1.5*t7;
+  Y_dot[3] = -((qd[1]*(t4 + t3)) - (q3d[1]*t0) + (qd[1]*qdd[1]*t2));
   Y_dot[4] = qdd[0];
   Y_dot[5] = Scalar(0.0);
   Y_dot[6] = Scalar(0.0);
   Y_dot[7] = q3d[0] + q3d[1];
-  Y_dot[8] = 0.5*((qd[0]*qdd[0]*t2) + (qd[0]*t4));
-  Y_dot[9] = t1 - t5;
+  Y_dot[8] = 0.5*(qd[0]*(t6 + t5));
+  Y_dot[9] = t1 - t7;
   Y_dot[10] = Scalar(0.0);
   Y_dot[11] = qdd[1];
 }
@@ -218,9 +222,10 @@ RLFJ_GENERATED_NOINLINE void evaluate_all(const Scalar* q, const Scalar* qd, con
   M[1] = t1;
   M[2] = t1;
   M[3] = theta[1];
-  const Scalar t2 = sin(q[1]);
-  h[0] = -((qd[1]*(0.5*(qd[0]*theta[2]*t2) + (qd[1]*theta[3]*t2))) + 0.5*(qd[0]*qd[1]*theta[2]*t2));
-  h[1] = 0.5*(qd[0]*qd[0]*theta[2]*t2);
+  const Scalar t2 = qd[0]*theta[2];
+  const Scalar t3 = sin(q[1]);
+  h[0] = -(qd[1]*((0.5*t2 + (qd[1]*theta[3])) + 0.5*t2)*t3);
+  h[1] = 0.5*(qd[0]*qd[0]*theta[2]*t3);
   f[0] = qd[0]*theta[4];
   f[1] = qd[1]*theta[5];
 }
