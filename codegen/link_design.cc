@@ -53,32 +53,11 @@ LinkDesign DeriveLinkDesign(SymbolicModel& m) {
   for (int k = 0; k < np; ++k) L.Yd[k] = dag.Substitute(m.Y[k], at_desired, memo);
   for (int k = 0; k <= 4; ++k)
     for (int i = 0; i < n; ++i) L.jet_seeds[L.qdes[k][i]] = k < 4 ? ex(L.qdes[k + 1][i]) : ex(L.qdes5[i]);
-  // Ẏ_d, Ÿ_d: truncated Taylor coefficients of Y_d along the jet
-  // (q_d^(k)(t) = q_d^(k) + q_d^(k+1) t + q_d^(k+2) t²/2; Ẏ_d = c_1, Ÿ_d = 2 c_2)
-  // when the model's own Ẏ, Ÿ were kept in that form, else forward
-  // derivatives of the derivative (codegen/model.cc: the choice by flops).
-  const bool taylor = [&m] {
-    for (const Formulation& f : m.formulations)
-      if (f.output == "regressor_ddot") return f.names[f.kept] == "taylor coefficients";
-    return false;
-  }();
+  Dag::Direction along_jet(L.jet_seeds);
   L.Yd_dot.resize(np);
   L.Yd_ddot.resize(np);
-  if (taylor) {
-    std::map<ex, std::vector<ex>, GiNaC::ex_is_less> series_seeds;
-    for (int k = 0; k <= 2; ++k)
-      for (int i = 0; i < n; ++i) series_seeds[L.qdes[k][i]] = {L.qdes[k + 1][i], L.qdes[k + 2][i] / 2};
-    Dag::Series along(series_seeds, 2);
-    for (int k = 0; k < np; ++k) {
-      const std::vector<ex> c = dag.Taylor(L.Yd[k], along);
-      L.Yd_dot[k] = c[1];
-      L.Yd_ddot[k] = dag.Add(2 * c[2]);
-    }
-  } else {
-    Dag::Direction along_jet(L.jet_seeds);
-    for (int k = 0; k < np; ++k) L.Yd_dot[k] = dag.Derivative(L.Yd[k], along_jet);
-    for (int k = 0; k < np; ++k) L.Yd_ddot[k] = dag.Derivative(L.Yd_dot[k], along_jet);
-  }
+  for (int k = 0; k < np; ++k) L.Yd_dot[k] = dag.Derivative(L.Yd[k], along_jet);
+  for (int k = 0; k < np; ++k) L.Yd_ddot[k] = dag.Derivative(L.Yd_dot[k], along_jet);
 
   // Φ̂_v = Φ̂_v(0) + Γ (Y_dxᵀ e + w): integration by parts of eq. (30), w(0) = −Y_dx(0)ᵀ e(0).
   L.Phi.resize(np);
