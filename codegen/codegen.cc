@@ -65,9 +65,10 @@ class Renderer {
  public:
   explicit Renderer(CodegenResult& r) : r_(r) {}
 
-  void Emit(std::ostringstream& h, Json& meta_functions, const Dag& dag, const EmitFunction& f) {
+  void Emit(std::ostringstream& h, Json& meta_functions, const Dag& dag, const EmitFunction& f,
+            bool common_factors = true) {
     EmitStats st;
-    h << EmitCpp(dag, f, &st) << "\n";
+    h << EmitCpp(dag, f, &st, common_factors) << "\n";
     size_t outputs = 0;
     for (const auto& o : f.outputs) outputs += o.values.size();
     r_.functions.push_back({f.name, outputs, st.temporaries, st.flops});
@@ -250,7 +251,10 @@ std::string RenderController(const PlantDescription& d, const ControllerDerivati
        "bool InOpenUnitInterval(const Jet& v) { return InOpenUnitInterval(v.a); }  // ceres::Jet\n"
        "}  // namespace detail\n\n";
   Json functions = Json::array();
-  for (const auto& f : fns) out.Emit(h, functions, dag, f);
+  // Controllers in the plain form: with common factors taken out, imi2's PSFB
+  // (988 → 932 flops) changes tests/accuracy_test's stiff step-point run
+  // (u2 error 0.0010 → 0.029 against the tight run), not yet understood.
+  for (const auto& f : fns) out.Emit(h, functions, dag, f, /*common_factors=*/false);
   h << "}  // namespace " << ns << "\n";
   meta[kind.name] = {{"states", states}, {"gains", gains}, {"intermediates", inters}, {"functions", functions}};
   return h.str();
