@@ -252,8 +252,8 @@ std::string RenderController(const PlantDescription& d, const ControllerDerivati
        "}  // namespace detail\n\n";
   Json functions = Json::array();
   // Controllers in the plain form: with common factors taken out, imi2's PSFB
-  // (988 → 932 flops) changes tests/accuracy_test's stiff step-point run
-  // (u2 error 0.0010 → 0.029 against the tight run), not yet understood.
+  // fails tests/accuracy_test's stiff step-point comparison, for a reason not
+  // yet understood (docs/performance.md, issue 14 second pass).
   for (const auto& f : fns) out.Emit(h, functions, dag, f, /*common_factors=*/false);
   h << "}  // namespace " << ns << "\n";
   meta[kind.name] = {{"states", states}, {"gains", gains}, {"intermediates", inters}, {"functions", functions}};
