@@ -42,7 +42,7 @@ TEST_P(ShippedDescription, RegeneratesByteIdenticallyInSeparateProcesses) {
                             (tmp / run / robot).string() + " > /dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
-  for (const char* file : {"model.hpp", "psfb.hpp", "meta.json"}) {
+  for (const char* file : {"model.hpp", "psfb.hpp", "ofb.hpp", "meta.json"}) {
     if (!fs::exists(root / "generated" / robot / file)) {
       EXPECT_FALSE(fs::exists(tmp / "a" / robot / file)) << file;
       continue;
