@@ -237,24 +237,33 @@ void FilterAndDifferentiate(const Eigen::MatrixXd& q, const Eigen::MatrixXd& q_m
   for (Eigen::MatrixXd* m : {&out->q, &out->qd, &out->qdd, &out->q_m, &out->q_md, &out->q_mdd, &out->u})
     m->resize(K, n);
   std::vector<double> col(static_cast<size_t>(N)), d1, d2;
-  auto filter_column = [&](const Eigen::MatrixXd& x, int i) {
-    for (long k = 0; k < N; ++k) col[static_cast<size_t>(k)] = x(k, i);
+  // Column i of x minus its first value x0, filtered (the filter is linear
+  // and has unit DC gain, so x0 is added back to positions only). The
+  // differences then see no offset: a joint held still at q0 has exactly
+  // zero velocity and acceleration, where differencing filtered q0 + 0 would
+  // leave rounding noise of order 1e-16 q0 / T² that column scaling would
+  // blow up to unit norm and hide from the rank test.
+  auto filter_column = [&](const Eigen::MatrixXd& x, int i, double* x0) {
+    *x0 = x(0, i);
+    for (long k = 0; k < N; ++k) col[static_cast<size_t>(k)] = x(k, i) - *x0;
     return filter.FiltFilt(col, padding);
   };
+  double x0 = 0;
   for (int i = 0; i < n; ++i) {
-    const std::vector<double> qf = filter_column(q, i);
+    const std::vector<double> qf = filter_column(q, i, &x0);
     CentralDifferences(qf, T, &d1, &d2);
     for (int j = 0; j < K; ++j) {
       const size_t k = static_cast<size_t>(keep[static_cast<size_t>(j)]);
-      out->q(j, i) = qf[k], out->qd(j, i) = d1[k], out->qdd(j, i) = d2[k];
+      out->q(j, i) = x0 + qf[k], out->qd(j, i) = d1[k], out->qdd(j, i) = d2[k];
     }
-    const std::vector<double> q_mf = filter_column(q_m, i);
+    const std::vector<double> q_mf = filter_column(q_m, i, &x0);
     CentralDifferences(q_mf, T, &d1, &d2);
     for (int j = 0; j < K; ++j) {
       const size_t k = static_cast<size_t>(keep[static_cast<size_t>(j)]);
-      out->q_m(j, i) = q_mf[k], out->q_md(j, i) = d1[k], out->q_mdd(j, i) = d2[k];
+      out->q_m(j, i) = x0 + q_mf[k], out->q_md(j, i) = d1[k], out->q_mdd(j, i) = d2[k];
     }
-    const std::vector<double> uf = filter_column(u, i);
+    std::vector<double> uf = filter_column(u, i, &x0);
+    for (double& v : uf) v += x0;
     for (int j = 0; j < K; ++j) out->u(j, i) = uf[static_cast<size_t>(keep[static_cast<size_t>(j)])];
   }
 }

@@ -53,6 +53,7 @@ rlfj_add_test(estimate_summary_test SOURCES estimate_summary_test.cc LIBS rlfj_i
 rlfj_add_test(signal_processing_test SOURCES signal_processing_test.cc LIBS rlfj_identify)
 rlfj_add_test(identification_test SOURCES identification_test.cc LIBS rlfj_identify)
 rlfj_add_test(idim_ls_test SOURCES idim_ls_test.cc LIBS rlfj_identify)
+rlfj_add_test(identification_arms_test SOURCES identification_arms_test.cc LIBS rlfj_identify)
 rlfj_add_test(output_error_test SOURCES output_error_test.cc LIBS rlfj_identify)
 rlfj_add_test(adaptive_estimates_test SOURCES adaptive_estimates_test.cc LIBS rlfj_identify)
 rlfj_add_test(reference_values_test SOURCES reference_values_test.cc LIBS rlfj_identify)
