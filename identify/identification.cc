@@ -1,5 +1,7 @@
 #include "identify/identification.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <limits>
@@ -23,6 +25,13 @@ Eigen::MatrixXd BaseMap(const RobotModel& robot) {
 }
 
 }  // namespace
+
+std::string FormatDirection(const WeakDirection& d) {
+  std::string s;
+  for (size_t j = 0; j < d.names.size(); ++j)
+    s += fmt::format("{}{:+.3g} {}", j == 0 ? "" : ", ", d.coefficients[j], d.names[j]);
+  return "(" + s + ")";
+}
 
 ParameterLayout MakeLayout(const RobotModel& robot) {
   ParameterLayout l;

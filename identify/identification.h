@@ -55,6 +55,23 @@ struct MassMatrixCheck {
 MassMatrixCheck CheckMassMatrix(const RobotModel& robot, const Eigen::VectorXd& theta_b, const Eigen::MatrixXd& q,
                                 int max_samples);
 
+// A combination of the unknowns that a log determines least well: a right
+// singular vector of the column-scaled weighted regressor (IDIM-LS) for one
+// of its smallest singular values, mapped to physical units. Moving the
+// unknowns along it by one unit changes the scaled equations by
+// relative_singular_value × what the best-determined direction does.
+struct WeakDirection {
+  double relative_singular_value = 0;  // σ_i / σ_max
+  // The unknowns that take part (|v_j| >= 0.1 max_j |v_j| in scaled
+  // coordinates), in layout order, and their physical coefficients, scaled
+  // so that the largest in magnitude among them is ±1.
+  std::vector<std::string> names;
+  std::vector<double> coefficients;
+};
+
+// "(+1 b1, -0.5 b2)".
+std::string FormatDirection(const WeakDirection& d);
+
 // The result of an identification method.
 struct Identification {
   std::string method;  // "idim-ls" or "output-error"
@@ -64,6 +81,9 @@ struct Identification {
   std::vector<bool> at_bound;  // the physical-consistency bound is active
   // Of the column-scaled (unit column norms) weighted regressor, σ_max/σ_min.
   double condition_number = 0;
+  // IDIM-LS: the combinations for its smallest singular values, smallest
+  // first (at most IdimOptions::weak_directions); empty for the output error.
+  std::vector<WeakDirection> weakest;
   int samples = 0;     // samples of the log used
   long equations = 0;  // scalar equations (residuals)
   // RMS residual per equation, in the units of the residual: for IDIM-LS the

@@ -83,6 +83,36 @@ ScaledSolution SolveScaled(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
   return s;
 }
 
+// Singular vector i of the scaled regressor as a combination of the named
+// unknowns: the entries that matter are chosen in scaled coordinates (their
+// share of the direction), their coefficients given in physical units
+// (v_j / D_j: the combination of the parameters themselves).
+WeakDirection Direction(const ScaledSolution& s, const ParameterLayout& l, Eigen::Index i) {
+  const Eigen::Index P = s.singular.size();
+  const Eigen::VectorXd v = s.V.col(i);
+  const Eigen::VectorXd d = v.cwiseQuotient(s.D);
+  const double v_max = v.cwiseAbs().maxCoeff();
+  double d_max = 0;
+  for (Eigen::Index j = 0; j < P; ++j)
+    if (std::abs(v[j]) >= 0.1 * v_max) d_max = std::max(d_max, std::abs(d[j]));
+  WeakDirection w;
+  w.relative_singular_value = s.singular[i] / s.singular[0];
+  for (Eigen::Index j = 0; j < P; ++j) {
+    if (std::abs(v[j]) < 0.1 * v_max) continue;
+    w.names.push_back(l.names[static_cast<size_t>(j)]);
+    w.coefficients.push_back(d[j] / d_max);
+  }
+  return w;
+}
+
+// The `count` directions of the smallest singular values, smallest first.
+std::vector<WeakDirection> WeakestDirections(const ScaledSolution& s, const ParameterLayout& l, int count) {
+  std::vector<WeakDirection> out;
+  const Eigen::Index P = s.singular.size();
+  for (Eigen::Index i = P - 1; i >= 0 && static_cast<int>(out.size()) < count; --i) out.push_back(Direction(s, l, i));
+  return out;
+}
+
 // Throws NotIdentifiableError when the scaled regressor has singular values
 // below tolerance × the largest.
 void CheckRank(const ScaledSolution& s, const ParameterLayout& l, double tolerance, const std::string& file) {
@@ -91,24 +121,15 @@ void CheckRank(const ScaledSolution& s, const ParameterLayout& l, double toleran
   std::vector<bool> named(static_cast<size_t>(P), false);
   for (Eigen::Index i = 0; i < P; ++i) {
     if (s.singular[i] >= tolerance * s.singular[0]) continue;
-    const Eigen::VectorXd v = s.V.col(i);            // scaled coordinates: significance
-    const Eigen::VectorXd d = v.cwiseQuotient(s.D);  // unscaled: the physical combination
-    const double v_max = v.cwiseAbs().maxCoeff();
-    double d_max = 0;
-    for (Eigen::Index j = 0; j < P; ++j)
-      if (std::abs(v[j]) >= 0.1 * v_max) d_max = std::max(d_max, std::abs(d[j]));
-    std::string direction;
-    for (Eigen::Index j = 0; j < P; ++j) {
-      if (std::abs(v[j]) < 0.1 * v_max) continue;
-      const std::string& name = l.names[static_cast<size_t>(j)];
-      const std::string& expr = l.expressions[static_cast<size_t>(j)];
-      direction += fmt::format("{}{:+.3g} {}", direction.empty() ? "" : ", ", d[j] / d_max, name);
-      if (!named[static_cast<size_t>(j)]) {
-        named[static_cast<size_t>(j)] = true;
-        names.push_back(expr.empty() || expr == name ? name : name + " (" + expr + ")");
-      }
+    const WeakDirection w = Direction(s, l, i);
+    for (const std::string& name : w.names) {
+      const size_t j = static_cast<size_t>(std::find(l.names.begin(), l.names.end(), name) - l.names.begin());
+      if (named[j]) continue;
+      named[j] = true;
+      const std::string& expr = l.expressions[j];
+      names.push_back(expr.empty() || expr == name ? name : name + " (" + expr + ")");
     }
-    directions.push_back("(" + direction + ")");
+    directions.push_back(FormatDirection(w));
   }
   if (names.empty()) return;
   std::string list, dirs;
@@ -266,6 +287,7 @@ Identification IdentifyIdimLs(const RobotModel& robot, const ProcessedSignals& s
   const ScaledSolution second = SolveScaled(w.A, w.b);
   CheckRank(second, l, options.rank_tolerance, signals.file);
   id.condition_number = second.singular[0] / second.singular[l.size() - 1];
+  id.weakest = WeakestDirections(second, l, options.weak_directions);
 
   BoundedProblem bounded(w, second, l, options.huber_delta);
   const ceres::Solver::Summary summary = bounded.Solve(options.max_iterations);

@@ -16,6 +16,9 @@ struct IdimOptions {
   // column-scaled regressor is below rank_tolerance × the largest.
   double rank_tolerance = 1e-8;
   int max_iterations = 100;
+  // How many of the least-determined combinations (Identification::weakest)
+  // to report.
+  int weak_directions = 3;
   // Samples at which M(q) > 0 is checked for the identified θ_b.
   int mass_matrix_samples = 1000;
 };

@@ -58,10 +58,16 @@ double ReferencePhiV(const ReportInput& in, int j, int i) {
 Json IdentificationJson(const Identification& id) {
   Json residuals = Json::object();
   for (size_t e = 0; e < id.residual_rms.size(); ++e) residuals[id.residual_names[e]] = id.residual_rms[e];
+  Json weakest = Json::array();
+  for (const WeakDirection& w : id.weakest)
+    weakest.push_back({{"relative_singular_value", Number(w.relative_singular_value)},
+                       {"parameters", w.names},
+                       {"coefficients", w.coefficients}});
   return {{"method", id.method},
           {"samples", id.samples},
           {"equations", id.equations},
           {"condition_number", Number(id.condition_number)},
+          {"weakest_directions", weakest},
           {"solver", id.solver_report},
           {"iterations", id.iterations},
           {"seconds", id.seconds},
@@ -199,6 +205,13 @@ std::string MethodSection(const Identification& id) {
   md += "## Method\n\n";
   md += fmt::format("- {}: {}\n", id.method, id.solver_report);
   md += fmt::format("- condition number of the column-scaled regressor/Jacobian: {:.4g}\n", id.condition_number);
+  if (!id.weakest.empty()) {
+    md += "- least-determined combinations (singular value / largest: direction in physical units):";
+    for (size_t i = 0; i < id.weakest.size(); ++i)
+      md += fmt::format("{} {:.3g}: {}", i == 0 ? "" : ";", id.weakest[i].relative_singular_value,
+                        FormatDirection(id.weakest[i]));
+    md += "\n";
+  }
   md += fmt::format("- M(q) positive definite at {} of {} checked samples (smallest eigenvalue {:.4g} kg m^2)\n",
                     id.mass_matrix.samples - id.mass_matrix.not_positive_definite, id.mass_matrix.samples,
                     id.mass_matrix.min_eigenvalue);

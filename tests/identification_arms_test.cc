@@ -84,6 +84,24 @@ TEST(IdentificationArms, Ur5eNoiseFreeClosedLoopLogIsWithinOnePercent) {
     }
   }
   EXPECT_EQ(zero, 18);
+
+  // The least-determined combination is the scale of joint 6: its link
+  // torque is almost only friction (the flange's COM is on the axis, zz6 =
+  // 3.7e-4 kg m^2), τ6 ≈ fv6 q̇6, so scaling fv6 and K_m6 by (1 + ε) leaves the
+  // link equation unchanged and, with B6 lowered by ε fv6, changes the
+  // actuator equation only by ε (zz6 (...) − fv6 δ̇6), since q̇_m6 ≈ q̇6. In
+  // physical units, with K_m6's coefficient 1: (+fv6/K_m6 b42, −fv6/K_m6 B6,
+  // +1 K_m6).
+  ASSERT_FALSE(id.weakest.empty());
+  const WeakDirection& w = id.weakest[0];
+  ASSERT_EQ(w.names, (std::vector<std::string>{"b42", "B6", "K_m6"})) << FormatDirection(w);
+  const double ratio = truth[p_b - 1] / truth[p_b + 2 * n + 5];  // fv6 / K_m6
+  const double sign = w.coefficients[2];                        // the direction's sign is arbitrary
+  EXPECT_NEAR(std::abs(sign), 1, 1e-12);
+  EXPECT_NEAR(w.coefficients[0] * sign, ratio, 0.01 * ratio) << FormatDirection(w);
+  EXPECT_NEAR(w.coefficients[1] * sign, -ratio, 0.01 * ratio) << FormatDirection(w);
+  EXPECT_LT(w.relative_singular_value, 0.01);
+  EXPECT_EQ(id.weakest.size(), 3u);
   EXPECT_EQ(id.mass_matrix.not_positive_definite, 0);
   EXPECT_GT(id.condition_number, 1);
   RecordProperty("worst_relative_error", std::to_string(worst));

@@ -131,6 +131,20 @@ TEST(Report, MarkdownTablesTheSame) {
   EXPECT_NE(plain.find("| b1 | t1 | 5.7368 | 0.001 | — | — |"), std::string::npos) << plain;
 }
 
+// The least-determined combinations are written in both files, in order.
+TEST(Report, WeakestDirectionsAreListedByNameAndCoefficient) {
+  Fixture f;
+  f.id.weakest = {{2.5e-4, {"b5", "B2", "K_m2"}, {0.5, -0.5, 1}}, {0.02, {"b1"}, {-1}}};
+  const nlohmann::json w = ReportJson(f.in)["identification"]["weakest_directions"];
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0]["relative_singular_value"], 2.5e-4);
+  EXPECT_EQ(w[0]["parameters"], (std::vector<std::string>{"b5", "B2", "K_m2"}));
+  EXPECT_EQ(w[0]["coefficients"], (std::vector<double>{0.5, -0.5, 1}));
+  EXPECT_EQ(w[1]["parameters"], (std::vector<std::string>{"b1"}));
+  const std::string md = ReportMarkdown(f.in);
+  EXPECT_NE(md.find("0.00025: (+0.5 b5, -0.5 B2, +1 K_m2); 0.02: (-1 b1)"), std::string::npos) << md;
+}
+
 TEST(Report, WritesAtomicallyAndRefusesANonEmptyFolderWithoutForce) {
   Fixture f;
   const TempDir tmp("report_write");
