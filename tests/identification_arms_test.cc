@@ -153,5 +153,29 @@ TEST(IdentificationArms, Ur5eBaseJointHeldStillNamesItsUnidentifiableParameters)
   }
 }
 
+// The filter and the differences of ProcessLog give a joint held still at a
+// non-zero angle exactly zero velocity and acceleration (and its position
+// back to rounding), so that its columns are exactly zero for the rank test.
+TEST(IdentificationArms, AJointHeldStillHasExactlyZeroDerivatives) {
+  const RobotModel& robot = FindRobot("ur5e");
+  const FourierTrajectory held(1.2566370614359172, {{0.3, {}, {}},
+                                                    {-1.2, {0.3, 0.15}, {-0.2, 0.1}},
+                                                    {1.2, {-0.3, 0.2}, {0.2, -0.1}},
+                                                    {-1.5, {0.5, -0.2}, {0.3, 0.2}},
+                                                    {1.2, {0.4, 0.25}, {-0.2, 0.15}},
+                                                    {0.1, {0.6, -0.3}, {0.2, 0.3}}});
+  const TempDir tmp("arms_held");
+  const std::string path = tmp.path() + "/log.csv";
+  WriteExactSampleLog(robot, TrueParameters(robot), held, 5, 1000, path);
+  const ProcessedSignals sig = ProcessLog(ReadExperimentLog(path, robot.dof), {}, 1);
+  ASSERT_GT(sig.samples(), 100);
+  EXPECT_EQ(sig.qd.col(0).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(sig.qdd.col(0).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_NEAR(sig.q.col(0).minCoeff(), 0.3, 1e-15);
+  EXPECT_NEAR(sig.q.col(0).maxCoeff(), 0.3, 1e-15);
+  // The moving joints keep their velocity: q̇2(t) = Σ k ω (a_k cos − b_k sin).
+  EXPECT_GT(sig.qd.col(1).cwiseAbs().maxCoeff(), 0.1);
+}
+
 }  // namespace
 }  // namespace rlfj::identify
