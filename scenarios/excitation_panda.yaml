@@ -3,7 +3,7 @@
 # 7-DOF arms"): seven joints track a Fourier-series trajectory (base period
 # 5 s, four harmonics 0.2 .. 0.8 Hz, different per joint) under the
 # motor-side PD baseline with the rigid-joint inverse-dynamics feedforward
-# (rigid_pd: the controller every model-only robot has); gravity on. The
+# (rigid_pd: every robot has it, model-only ones too); gravity on. The
 # offsets centre joints 4 and 6 in their one-sided ranges. Measured on this
 # file: every joint within its Panda limit (q4 in [-2.68, -0.93] of
 # [-3.07, -0.07], q6 in [0.81, 2.27] of [-0.02, 3.75], the others within

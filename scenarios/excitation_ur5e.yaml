@@ -4,7 +4,7 @@
 # trajectory (base period 5 s, four harmonics 0.2 .. 0.8 Hz, different per
 # joint so that the regressor's columns are not collinear) under the
 # motor-side PD baseline with the rigid-joint inverse-dynamics feedforward
-# (rigid_pd: the controller every model-only robot has); gravity on (the
+# (rigid_pd: every robot has it, model-only ones too); gravity on (the
 # robot description's [0, 0, -9.81]). Offsets put the shoulder and elbow
 # away from the singular stretched pose and the wrist off its singular
 # q5 = 0. Measured on this file: q within [-2.58, 1.81] rad (UR5e range
