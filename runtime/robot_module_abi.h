@@ -12,7 +12,7 @@
 #include "runtime/robot_model.h"
 
 // Raise when RobotModel, ModelFunctions or GeneratedControllerInfo change.
-#define RLFJ_ROBOT_MODULE_ABI_VERSION 1
+#define RLFJ_ROBOT_MODULE_ABI_VERSION 2
 
 #define RLFJ_MODULE_STR2(x) #x
 #define RLFJ_MODULE_STR(x) RLFJ_MODULE_STR2(x)
