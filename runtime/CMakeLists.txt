@@ -82,6 +82,23 @@ ${assign}  return m;
 ")
   list(APPEND RLFJ_ROBOT_SOURCES ${src})
 endforeach()
+set(list_decls "")
+set(calls "")
+foreach(robot ${RLFJ_ROBOT_NAMES})
+  string(APPEND list_decls "RobotModel Make_${robot}();\n")
+  string(APPEND calls "  v.push_back(Make_${robot}());\n")
+endforeach()
+file(CONFIGURE OUTPUT ${RLFJ_REGISTRY_DIR}/runtime/robot_registry_list.h CONTENT
+"#pragma once
+#include <vector>
+#include \"runtime/robot_model.h\"
+namespace rlfj::registry {
+${list_decls}inline std::vector<RobotModel> MakeAllRobots() {
+  std::vector<RobotModel> v;
+${calls}  return v;
+}
+}  // namespace rlfj::registry
+")
 # Large generated headers: -O2 compiles several times faster than -O3 at the
 # same speed (docs/design.md); -g0 because debug information for straight-line
 # code of thousands of temporaries costs minutes (variable tracking) and

@@ -67,7 +67,7 @@ Eigen::VectorXd FlowAt(const RobotModel& r, const ClosedLoopPoint& pt, const std
   const std::vector<double> jet(pt.jet.begin(), pt.jet.begin() + 5 * n);
   int status = 0;
   const std::vector<double> f0 = Flow<double>(r, pt.kind, X, jet, pt.gains, &status);
-  if (status) throw std::runtime_error("rest point: tanh filter out of its domain");
+  if (status) throw std::runtime_error("linearisation point: tanh filter out of its domain");
   const std::vector<Cplx> cjet(jet.begin(), jet.end()), cg(pt.gains.begin(), pt.gains.end());
   J->resize(static_cast<int>(f0.size()), static_cast<int>(cols.size()));
   for (size_t j = 0; j < cols.size(); ++j) {
@@ -206,25 +206,14 @@ ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains,
 }
 
 Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at) {
-  const int n = r.dof, N = 4 * n + r.Controller(at.kind).num_states;
-  std::vector<double> X;
-  for (const auto* v : {&at.q, &at.q_dot, &at.q_m, &at.q_m_dot, &at.x}) X.insert(X.end(), v->begin(), v->end());
-  const std::vector<double> jet(at.jet.begin(), at.jet.begin() + 5 * n);
-  int status = 0;
-  const std::vector<double> f0 = Flow<double>(r, at.kind, X, jet, at.gains, &status);
-  if (status) throw std::runtime_error("linearisation point: tanh filter out of its domain");
+  const int N = 4 * r.dof + r.Controller(at.kind).num_states;
+  std::vector<int> all(N);
+  for (int j = 0; j < N; ++j) all[j] = j;
+  Eigen::MatrixXd A;
+  const Eigen::VectorXd f0 = FlowAt(r, at, all, &A);
   Linearisation lin;
   lin.size = N;
-  for (double v : f0) lin.equilibrium_residual = std::max(lin.equilibrium_residual, std::abs(v));
-  const double h = kComplexStep;
-  const std::vector<Cplx> cjet(jet.begin(), jet.end()), cg(at.gains.begin(), at.gains.end());
-  Eigen::MatrixXd A(N, N);
-  for (int j = 0; j < N; ++j) {
-    std::vector<Cplx> Xc(X.begin(), X.end());
-    Xc[j] += Cplx(0, h);
-    const std::vector<Cplx> f = Flow<Cplx>(r, at.kind, Xc, cjet, cg, &status);
-    for (int i = 0; i < N; ++i) A(i, j) = f[i].imag() / h;
-  }
+  lin.equilibrium_residual = f0.lpNorm<Eigen::Infinity>();
   std::vector<Eigenvalue> ev = BalancedEigenvalues(A);
   std::sort(ev.begin(), ev.end(), [](const Eigenvalue& a, const Eigenvalue& b) {
     return a.value.real() != b.value.real() ? a.value.real() > b.value.real() : a.value.imag() > b.value.imag();
