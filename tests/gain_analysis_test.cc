@@ -206,5 +206,25 @@ TEST(Linearisation, StiffVariantRestModeToSevenDigitsWithItsCondition) {
   EXPECT_GT(lin.fastest, 1e6);  // it is stiff
 }
 
+// The PUMA's shipped gravity scenario (docs/arms.md): its gains are stable at
+// the held equilibrium of q_d(0) in continuous time and sampled at 1 kHz, and
+// once the start transient has decayed the 1 kHz loop tracks with the torque the
+// trajectory requires (the exact feedforward, computed from the model and
+// independent of the controller).
+TEST(PsfbPuma560Gravity, StableBothWaysAndTracksAtTheFeedforwardTorque) {
+  const std::string path = "scenarios/psfb_puma560_gravity_1khz.yaml";
+  const ScenarioGains sg = ReadScenarioGains(path);
+  const ClosedLoopPoint rest = RestPoint(*sg.robot, sg.packed, ScenarioRestConfiguration(path));
+  EXPECT_TRUE(LineariseClosedLoop(*sg.robot, rest).stable());
+  EXPECT_TRUE(LineariseSampledData(*sg.robot, rest, 1000, Discretisation::kForwardEuler).stable());
+  const Scenario s = LoadScenario(path);  // 20 s: the slowest mode (-0.44 rad/s) needs 15 s to settle
+  const Tail tail = RunTail(s, 5);
+  ASSERT_TRUE(tail.ok) << tail.message;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_LT(tail.e[i], 0.02) << "link " << i + 1;  // deg
+    EXPECT_NEAR(tail.u[i], tail.u_ff[i], 0.1 * tail.u_ff[i] + 0.1) << "link " << i + 1;
+  }
+}
+
 }  // namespace
 }  // namespace rlfj

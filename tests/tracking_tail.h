@@ -19,12 +19,16 @@ namespace rlfj {
 struct Tail {
   bool ok = false;
   std::string message;
-  double e[2] = {0, 0}, u[2] = {0, 0}, u_ff[2] = {0, 0};
+  std::vector<double> e, u, u_ff;  // per joint
 };
 
 class TailObserver : public SimulationObserver {
  public:
-  explicit TailObserver(double from) : from_(from) {}
+  TailObserver(double from, int n) : from_(from), n_(n) {
+    tail.e.assign(n, 0.0);
+    tail.u.assign(n, 0.0);
+    tail.u_ff.assign(n, 0.0);
+  }
   void Begin(const std::vector<std::string>& columns) override {
     for (size_t c = 0; c < columns.size(); ++c) {
       if (columns[c] == "e1") e_ = static_cast<int>(c);
@@ -33,7 +37,7 @@ class TailObserver : public SimulationObserver {
   }
   void Row(const std::vector<double>& v) override {
     if (v[0] < from_) return;
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < n_; ++i) {
       tail.e[i] = std::max(tail.e[i], std::abs(v[e_ + i]) * 180 / M_PI);
       tail.u[i] = std::max(tail.u[i], std::abs(v[u_ + i]));
     }
@@ -42,13 +46,14 @@ class TailObserver : public SimulationObserver {
 
  private:
   double from_;
-  int e_ = 0, u_ = 0;
+  int n_, e_ = 0, u_ = 0;
 };
 
-// Runs `s` (a two-joint robot) and measures the last `window` seconds.
+// Runs `s` and measures the last `window` seconds.
 inline Tail RunTail(const Scenario& s, double window) {
   const double from = s.options.t_final - window;
-  TailObserver obs(from);
+  const int n = s.robot->dof;
+  TailObserver obs(from, n);
   const SimulationResult res = Simulate(Plant(*s.robot, s.plant), *s.controller, *s.trajectory, s.initial, s.options, &obs);
   Tail t = obs.tail;
   t.ok = res.ok;
@@ -57,7 +62,7 @@ inline Tail RunTail(const Scenario& s, double window) {
   for (double time = from; time <= s.options.t_final; time += 1e-3) {
     MotorFeedforward<double> m;
     ff.Evaluate(s.trajectory->At(time), &m);
-    for (int i = 0; i < 2; ++i) t.u_ff[i] = std::max(t.u_ff[i], std::abs(m.u_ff[i]));
+    for (int i = 0; i < n; ++i) t.u_ff[i] = std::max(t.u_ff[i], std::abs(m.u_ff[i]));
   }
   return t;
 }
