@@ -214,6 +214,10 @@ g = lambda a, b: GAINS.replace(a, b, 1)
 add("gains", "duplicate_gain.yaml", g("    alpha1: 1.7\n", "    alpha1: 1.7\n    alpha1: 2\n"), "controller.gains.alpha1")
 add("gains", "gain_overflow.yaml", g("alpha1: 1.7", "alpha1: 1e400"), "controller.gains.alpha1")
 add("gains", "gain_not_a_number.yaml", g("alpha1: 1.7", "alpha1: fast"), "controller.gains.alpha1")
+# `nominal` is a value for the initial estimates only (runtime/controller_registry.h).
+add("gains", "gain_nominal_not_an_estimate.yaml", g("alpha1: 1.7", "alpha1: nominal"), "controller.gains.alpha1")
+add("gains", "estimate_nominal_misspelt.yaml", g("alpha1: 1.7", "alpha1: 1.7\n    Phi_v_hat0: nominall"),
+    "controller.gains.Phi_v_hat0")
 add("gains", "empty.yaml", "", "-")
 add("gains", "invalid_utf8.yaml", GAINS.encode() + b"# \xfe\n", "-")
 add("gains", "missing_gains.yaml", "robot: imi2\ncontroller: {name: psfb}\n", "controller.gains")
