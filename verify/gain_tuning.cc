@@ -112,6 +112,16 @@ class ErrorObserver : public SimulationObserver {
   double from_, max_e_ = 0;
 };
 
+// The objective of TuneGains at `rest` (gain_tuning.h), with the
+// linearisations it was computed from (`continuous` only with continuous_too).
+double RestObjective(const RobotModel& robot, const ClosedLoopPoint& rest, const TuningOptions& o,
+                     SampledLinearisation* sampled, Linearisation* continuous) {
+  *sampled = LineariseSampledData(robot, rest, o.sample_rate, o.scheme);
+  if (!o.continuous_too) return sampled->spectral_radius;
+  *continuous = LineariseClosedLoop(robot, rest);
+  return std::max(sampled->spectral_radius, std::exp(continuous->rightmost.real() / o.sample_rate));
+}
+
 }  // namespace
 
 TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const std::vector<double>& q_d0,
@@ -120,11 +130,10 @@ TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const 
   TuningResult r;
   auto radius = [&](const PsfbGainMap& g) -> double {
     try {
-      const ClosedLoopPoint rest = RestPoint(robot, PackGains(robot, o.kind, g), q_d0, o.kind);
-      const double sampled = LineariseSampledData(robot, rest, o.sample_rate, o.scheme).spectral_radius;
-      if (!o.continuous_too) return sampled;
-      const double continuous = std::exp(LineariseClosedLoop(robot, rest).rightmost.real() / o.sample_rate);
-      return std::max(sampled, continuous);
+      SampledLinearisation sampled;
+      Linearisation continuous;
+      return RestObjective(robot, RestPoint(robot, PackGains(robot, o.kind, g), q_d0, o.kind), o, &sampled,
+                           &continuous);
     } catch (const std::runtime_error&) {
       return INFINITY;  // the filter left its domain: not a candidate
     }
@@ -134,11 +143,8 @@ TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const 
       &r.start_radius);
   r.gains = CompassSearch::Rounded(search.Gains(z));
   const ClosedLoopPoint rest = RestPoint(robot, PackGains(robot, o.kind, r.gains), q_d0, o.kind);
-  r.continuous = LineariseClosedLoop(robot, rest);
-  r.sampled = LineariseSampledData(robot, rest, o.sample_rate, o.scheme);
-  r.radius = o.continuous_too ? std::max(r.sampled.spectral_radius,
-                                         std::exp(r.continuous.rightmost.real() / o.sample_rate))
-                              : r.sampled.spectral_radius;
+  r.radius = RestObjective(robot, rest, o, &r.sampled, &r.continuous);
+  if (!o.continuous_too) r.continuous = LineariseClosedLoop(robot, rest);  // reported either way
   r.changes = search.Changes(z, r.gains);
   return r;
 }
