@@ -165,10 +165,15 @@ TEST(AccuracyCheck, StiffVariantReportsItsLargeTorqueError) {
 }
 
 // Logged rows at CVODE's step points instead of its interpolant: on the
-// stiff variant the logged u is much closer to a 1000x tighter run.
+// stiff variant the logged u is much closer to a 1000x tighter run. The
+// error of a single row depends on where CVODE's steps happen to fall (at
+// 100 rows/s the largest step-point error moved from 4e-6 to 0.016 N m when
+// rtol changed by 1e-6 to 10 %, sometimes above the interpolant's), so the
+// claim is checked on the RMS over 100 rows and for several tolerances.
 TEST(OutputAtSteps, StiffTorqueIsFarMoreAccurateAtStepPoints) {
   Scenario s = LoadScenario("scenarios/paper_imi2_stiff.yaml");
   s.options.t_final = 0.1;
+  s.options.output_interval = 1e-3;
   const Plant plant(*s.robot, s.plant);
   auto run = [&](bool at_steps, double tighten) {
     SimulationOptions o = s.options;
@@ -179,18 +184,22 @@ TEST(OutputAtSteps, StiffTorqueIsFarMoreAccurateAtStepPoints) {
     EXPECT_TRUE(Simulate(plant, *s.controller, *s.trajectory, s.initial, o, &log).ok);
     return log.log;
   };
-  const LogTable truth = run(true, 1000), interpolated = run(false, 1), stepped = run(true, 1);
-  auto worst = [&](const LogTable& l) {
+  const LogTable truth = run(true, 1000);
+  auto rms_error = [&](const LogTable& l) {
     const int c = l.Find("u2");
-    double w = 0;
-    for (size_t r = 0; r < l.rows.size(); ++r) w = std::max(w, std::abs(l.rows[r][c] - truth.rows[r][c]));
-    return w;
+    double sum = 0;
+    for (size_t r = 0; r < l.rows.size(); ++r) sum += std::pow(l.rows[r][c] - truth.rows[r][c], 2);
+    return std::sqrt(sum / l.rows.size());
   };
-  ASSERT_EQ(interpolated.rows.size(), truth.rows.size());
-  ASSERT_EQ(stepped.rows.size(), truth.rows.size());
-  const double wi = worst(interpolated), ws = worst(stepped);
-  RecordProperty("u2_error_interpolated_vs_steps", ::testing::PrintToString(wi) + " " + ::testing::PrintToString(ws));
-  EXPECT_LT(ws, 0.5 * wi);
+  for (const double loosen : {1.0, 1.1}) {
+    const LogTable interpolated = run(false, 1 / loosen), stepped = run(true, 1 / loosen);
+    ASSERT_EQ(interpolated.rows.size(), truth.rows.size());
+    ASSERT_EQ(stepped.rows.size(), truth.rows.size());
+    const double wi = rms_error(interpolated), ws = rms_error(stepped);
+    RecordProperty("u2_rms_error_interpolated_vs_steps_" + ::testing::PrintToString(loosen),
+                   ::testing::PrintToString(wi) + " " + ::testing::PrintToString(ws));
+    EXPECT_LT(ws, 0.5 * wi) << "rtol x " << loosen;
+  }
 }
 
 TEST(AccuracyScenarioKey, ReadsAndRejects) {
