@@ -6,10 +6,17 @@
 // STIFF_PIECE and STIFF_REF_TOL override them), every method at the
 // scenarios' rtol = atol = 1e-10 against a CVODE BDF reference at 1e-11
 // (plant states at every 1 ms: the largest difference, counter
-// max_state_error): CVODE BDF as rlfj runs it (dense LU,
-// complex-step Jacobian), with stability-limit detection, with max order 2,
-// with KLU on the Jacobian's sparsity; ARKODE ARKStep with L-stable DIRK /
-// ESDIRK tables (same Jacobian, dense LU). Counters: steps, RHS, Jacobians,
+// max_state_error): CVODE BDF with SUNDIALS' dense LU and the complex-step
+// Jacobian (what rlfj ran before), with stability-limit detection, with max order 2,
+// with KLU on the Jacobian's sparsity, with LAPACK's LU
+// (runtime/lapack_dense_solver.h, what rlfj runs now), with a coloured
+// complex-step Jacobian (one evaluation per group of structurally orthogonal
+// columns), with a looser atol on the controller states or on the
+// velocities, with CVODE's nonlinear convergence coefficient 0.3 or a
+// Jacobian/LU update every 5 steps; ARKODE ARKStep with L-stable DIRK /
+// ESDIRK tables (same Jacobian, dense LU). *Diagnose: which state's weighted
+// local error estimate is the largest at each step (the state the step
+// size is chosen for), counters lim_<state>. Counters: steps, RHS, Jacobians,
 // error-test and convergence failures, the Jacobian's nonzeros and the
 // number of groups of structurally orthogonal columns (greedy colouring:
 // the complex evaluations a sparse Jacobian would need instead of N).
@@ -38,6 +45,7 @@
 
 #include "core/complex_step.h"
 #include "runtime/feedforward.h"
+#include "runtime/lapack_dense_solver.h"
 #include "runtime/plant.h"
 #include "runtime/scenario.h"
 
@@ -110,6 +118,28 @@ struct Loop {
       for (int i = 0; i < N; ++i) J[j * N + i] = F[i].imag() / rlfj::kComplexStep;
     }
   }
+  // The same Jacobian from one complex evaluation per group of structurally
+  // orthogonal columns (groups from MeasureSparsity): the imaginary parts of
+  // a group's evaluation are split by row over its columns' patterns.
+  std::vector<std::vector<int>> groups;
+  void ColouredJacobian(double t, const double* X, double* J) {
+    rlfj::TrajectoryJet<double> jet;
+    sc.trajectory->Evaluate(t, &jet);
+    rlfj::TrajectoryJet<Complex> jc;
+    for (size_t k = 0; k < jet.size(); ++k) jc[k].assign(jet[k].begin(), jet[k].end());
+    std::vector<Complex> Xc(X, X + N), F(static_cast<size_t>(N));
+    std::fill(J, J + static_cast<ptrdiff_t>(N) * N, 0.0);
+    for (const std::vector<int>& g : groups) {
+      for (int j : g) Xc[j] = Complex(X[j], rlfj::kComplexStep);
+      Field(t, jc, Xc.data(), F.data());
+      ++complex_evals;
+      for (int j : g) {
+        Xc[j] = X[j];
+        for (int i = 0; i < N; ++i)
+          if (pattern[j * N + i]) J[j * N + i] = F[i].imag() / rlfj::kComplexStep;
+      }
+    }
+  }
   std::vector<double> Initial(double t0) const {
     const rlfj::TrajectoryJet<double> jet = sc.trajectory->At(t0);
     rlfj::MotorFeedforward<double> ff;
@@ -130,6 +160,10 @@ int RhsFn(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
 }
 int DenseJacFn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
   static_cast<Loop*>(data)->Jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));
+  return 0;
+}
+int ColouredJacFn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
+  static_cast<Loop*>(data)->ColouredJacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(J));
   return 0;
 }
 // Sparse (CSC) Jacobian on the structural pattern loop->pattern: the dense
@@ -157,11 +191,30 @@ int SparseJacFn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_
   return 0;
 }
 
-enum class Method { kCvodeBdf, kCvodeBdfStald, kCvodeBdfMaxOrd2, kCvodeBdfKlu, kArkDirk };
+enum class Method { kCvodeBdf, kArkDirk };
+enum class Linear { kDense, kKlu, kLapack };
+
+// One integrator configuration (the default: what rlfj runs).
+struct Config {
+  Method method = Method::kCvodeBdf;
+  int dirk_table = 0;
+  bool stald = false;
+  int max_order = 0;  // 0: CVODE's 5
+  Linear linear = Linear::kDense;
+  bool coloured = false;
+  // atol of the controller states (x_c) and of the plant's velocities;
+  // 0: the scenario's 1e-10 like every state.
+  double atol_controller = 0, atol_velocity = 0;
+  double nonlin_conv_coef = 0;  // 0: CVODE's 0.1
+  int max_nonlin_iters = 0;     // 0: CVODE's 3
+  int lsetup_frequency = 0;     // 0: CVODE's 20
+  bool diagnose = false;        // which state's local error limits each step
+};
 
 struct Result {
   std::vector<std::vector<double>> rows;  // plant states at every output
-  long steps = 0, rhs = 0, jacs = 0, etf = 0, ncf = 0;
+  long steps = 0, rhs = 0, jacs = 0, etf = 0, ncf = 0, nni = 0, setups = 0;
+  std::vector<long> limiting;  // per state: steps where it had the largest weighted local error
   bool ok = true;
 };
 
@@ -190,6 +243,7 @@ Sparsity MeasureSparsity(Loop* loop, double t, const std::vector<double>& X) {
   }
   Sparsity s;
   std::vector<std::vector<int>> col_rows(static_cast<size_t>(N));
+  loop->groups.clear();
   for (int j = 0; j < N; ++j)
     for (int i = 0; i < N; ++i)
       if (loop->pattern[j * N + i]) ++s.nnz, col_rows[j].push_back(i);
@@ -199,53 +253,86 @@ Sparsity MeasureSparsity(Loop* loop, double t, const std::vector<double>& X) {
     size_t c = 0;
     for (; c < used.size(); ++c)
       if (std::none_of(col_rows[j].begin(), col_rows[j].end(), [&](int i) { return used[c][i]; })) break;
-    if (c == used.size()) used.emplace_back(static_cast<size_t>(N), false);
+    if (c == used.size()) used.emplace_back(static_cast<size_t>(N), false), loop->groups.emplace_back();
     for (int i : col_rows[j]) used[c][i] = true;
+    loop->groups[c].push_back(j);
   }
   s.colours = static_cast<long>(used.size());
   return s;
 }
 
-Result Integrate(Loop* loop, Method m, int dirk_table, double t0, double L, double tol, long nnz) {
+Result Integrate(Loop* loop, const Config& cf, double t0, double L, double tol, long nnz) {
   SUNContext ctx = nullptr;
   SUNContext_Create(nullptr, &ctx);
   const int N = loop->N;
   const std::vector<double> X0 = loop->Initial(t0);
   N_Vector y = N_VNew_Serial(N, ctx);
   for (int i = 0; i < N; ++i) NV_Ith_S(y, i) = X0[i];
-  const bool klu = m == Method::kCvodeBdfKlu;
+  N_Vector atol = N_VNew_Serial(N, ctx);
+  const int n = loop->n;
+  for (int i = 0; i < N; ++i) {
+    double a = tol;
+    if (i >= 4 * n && cf.atol_controller > 0) a = cf.atol_controller;
+    if (((i >= n && i < 2 * n) || (i >= 3 * n && i < 4 * n)) && cf.atol_velocity > 0) a = cf.atol_velocity;
+    NV_Ith_S(atol, i) = a;
+  }
+  const bool klu = cf.linear == Linear::kKlu;
   SUNMatrix A = klu ? SUNSparseMatrix(N, N, nnz, CSC_MAT, ctx) : SUNDenseMatrix(N, N, ctx);
-  SUNLinearSolver LS = klu ? SUNLinSol_KLU(y, A, ctx) : SUNLinSol_Dense(y, A, ctx);
+  SUNLinearSolver LS = klu ? SUNLinSol_KLU(y, A, ctx)
+                           : (cf.linear == Linear::kLapack ? rlfj::LapackDenseSolver(y, ctx) : SUNLinSol_Dense(y, A, ctx));
   void* mem = nullptr;
   Result r;
-  const bool ark = m == Method::kArkDirk;
+  const bool ark = cf.method == Method::kArkDirk;
+  auto* jac = klu ? SparseJacFn : (cf.coloured ? ColouredJacFn : DenseJacFn);
   if (ark) {
     mem = ARKStepCreate(nullptr, RhsFn, t0, y, ctx);
     ARKStepSetUserData(mem, loop);
-    ARKStepSStolerances(mem, tol, tol);
-    ARKStepSetTableNum(mem, static_cast<ARKODE_DIRKTableID>(dirk_table), ARKODE_ERK_NONE);
+    ARKStepSVtolerances(mem, tol, atol);
+    ARKStepSetTableNum(mem, static_cast<ARKODE_DIRKTableID>(cf.dirk_table), ARKODE_ERK_NONE);
     ARKStepSetLinearSolver(mem, LS, A);
-    ARKStepSetJacFn(mem, DenseJacFn);
+    ARKStepSetJacFn(mem, jac);
     ARKStepSetMaxNumSteps(mem, 100000000);
     ARKStepSetStopTime(mem, t0 + L);
   } else {
     mem = CVodeCreate(CV_BDF, ctx);
     CVodeInit(mem, RhsFn, t0, y);
     CVodeSetUserData(mem, loop);
-    CVodeSStolerances(mem, tol, tol);
+    CVodeSVtolerances(mem, tol, atol);
     CVodeSetLinearSolver(mem, LS, A);
-    CVodeSetJacFn(mem, klu ? SparseJacFn : DenseJacFn);
+    CVodeSetJacFn(mem, jac);
     CVodeSetMaxNumSteps(mem, 100000000);
     CVodeSetStopTime(mem, t0 + L);
-    if (m == Method::kCvodeBdfStald) CVodeSetStabLimDet(mem, SUNTRUE);
-    if (m == Method::kCvodeBdfMaxOrd2) CVodeSetMaxOrd(mem, 2);
+    if (cf.stald) CVodeSetStabLimDet(mem, SUNTRUE);
+    if (cf.max_order > 0) CVodeSetMaxOrd(mem, cf.max_order);
+    if (cf.nonlin_conv_coef > 0) CVodeSetNonlinConvCoef(mem, cf.nonlin_conv_coef);
+    if (cf.max_nonlin_iters > 0) CVodeSetMaxNonlinIters(mem, cf.max_nonlin_iters);
+    if (cf.lsetup_frequency > 0) CVodeSetLSetupFrequency(mem, cf.lsetup_frequency);
   }
+  N_Vector ele = N_VNew_Serial(N, ctx), ewt = N_VNew_Serial(N, ctx);
+  r.limiting.assign(static_cast<size_t>(N), 0);
   const int outputs = static_cast<int>(std::lround(L / 1e-3));
   for (int k = 1; k <= outputs && r.ok; ++k) {
     const double tout = t0 + L * k / outputs;
     double t = 0;
-    const int flag = ark ? ARKStepEvolve(mem, tout, y, &t, ARK_NORMAL) : CVode(mem, tout, y, &t, CV_NORMAL);
-    if (flag < 0) r.ok = false;
+    if (cf.diagnose && !ark) {
+      // One step at a time: after each, the state with the largest
+      // weighted local error estimate |ele_i| ewt_i is the one the step
+      // size was chosen for.
+      CVodeSetStopTime(mem, tout);
+      do {
+        if (CVode(mem, tout, y, &t, CV_ONE_STEP) < 0) { r.ok = false; break; }
+        CVodeGetEstLocalErrors(mem, ele);
+        CVodeGetErrWeights(mem, ewt);
+        int worst = 0;
+        for (int i = 1; i < N; ++i)
+          if (std::abs(NV_Ith_S(ele, i) * NV_Ith_S(ewt, i)) > std::abs(NV_Ith_S(ele, worst) * NV_Ith_S(ewt, worst)))
+            worst = i;
+        ++r.limiting[worst];
+      } while (t < tout);
+    } else {
+      const int flag = ark ? ARKStepEvolve(mem, tout, y, &t, ARK_NORMAL) : CVode(mem, tout, y, &t, CV_NORMAL);
+      if (flag < 0) r.ok = false;
+    }
     r.rows.emplace_back(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + 4 * loop->n);
   }
   if (ark) {
@@ -256,6 +343,8 @@ Result Integrate(Loop* loop, Method m, int dirk_table, double t0, double L, doub
     ARKStepGetNumJacEvals(mem, &r.jacs);
     ARKStepGetNumErrTestFails(mem, &r.etf);
     ARKStepGetNumNonlinSolvConvFails(mem, &r.ncf);
+    ARKStepGetNumNonlinSolvIters(mem, &r.nni);
+    ARKStepGetNumLinSolvSetups(mem, &r.setups);
     ARKStepFree(&mem);
   } else {
     CVodeGetNumSteps(mem, &r.steps);
@@ -263,11 +352,16 @@ Result Integrate(Loop* loop, Method m, int dirk_table, double t0, double L, doub
     CVodeGetNumJacEvals(mem, &r.jacs);
     CVodeGetNumErrTestFails(mem, &r.etf);
     CVodeGetNumNonlinSolvConvFails(mem, &r.ncf);
+    CVodeGetNumNonlinSolvIters(mem, &r.nni);
+    CVodeGetNumLinSolvSetups(mem, &r.setups);
     CVodeFree(&mem);
   }
   SUNLinSolFree(LS);
   SUNMatDestroy(A);
   N_VDestroy(y);
+  N_VDestroy(atol);
+  N_VDestroy(ele);
+  N_VDestroy(ewt);
   SUNContext_Free(&ctx);
   return r;
 }
@@ -299,14 +393,14 @@ Piece& GetPiece(const Case& c) {
   p.s = std::make_unique<rlfj::Scenario>(Load(c.scenario));
   p.loop = std::make_unique<Loop>(*p.s);
   p.sparsity = MeasureSparsity(p.loop.get(), c.t0, p.loop->Initial(c.t0));
-  p.ref = Integrate(p.loop.get(), Method::kCvodeBdf, 0, c.t0, c.L, kReferenceTolerance, 0);
+  p.ref = Integrate(p.loop.get(), Config{}, c.t0, c.L, kReferenceTolerance, 0);
   return pieces.emplace(key, std::move(p)).first->second;
 }
 
-void Run(benchmark::State& state, Case c, Method m, int dirk_table) {
+void Run(benchmark::State& state, Case c, Config cf) {
   Piece& p = GetPiece(c);
   Result r;
-  for (auto _ : state) r = Integrate(p.loop.get(), m, dirk_table, c.t0, c.L, 1e-10, p.sparsity.nnz);
+  for (auto _ : state) r = Integrate(p.loop.get(), cf, c.t0, c.L, 1e-10, p.sparsity.nnz);
   double worst = 0;
   for (size_t k = 0; k < std::min(r.rows.size(), p.ref.rows.size()); ++k)
     for (size_t i = 0; i < r.rows[k].size(); ++i) worst = std::max(worst, std::abs(r.rows[k][i] - p.ref.rows[k][i]));
@@ -322,32 +416,66 @@ void Run(benchmark::State& state, Case c, Method m, int dirk_table) {
   state.counters["jac_nnz"] = static_cast<double>(p.sparsity.nnz);
   state.counters["jac_colours"] = static_cast<double>(p.sparsity.colours);
   state.counters["outside_pattern"] = static_cast<double>(p.loop->outside_pattern);
+  state.counters["nni"] = static_cast<double>(r.nni);
+  state.counters["setups"] = static_cast<double>(r.setups);
+  if (cf.diagnose) {
+    // Steps limited by each block of the state: q, q̇, q_m, q̇_m, and each
+    // named controller state.
+    const int n = p.loop->n;
+    const char* plant[] = {"q", "qdot", "q_m", "qdot_m"};
+    const std::vector<std::string> names = p.s->controller->state_names();
+    for (int i = 0; i < p.loop->N; ++i) {
+      if (r.limiting[i] == 0) continue;
+      std::string name = i < 4 * n ? std::string(plant[i / n]) + std::to_string(i % n + 1) : names[i - 4 * n];
+      state.counters["lim_" + name] += static_cast<double>(r.limiting[i]);
+    }
+  }
 }
 
 double Env(const char* name, double fallback) { return std::getenv(name) ? std::atof(std::getenv(name)) : fallback; }
 const Case kDamped{"damped", Env("STIFF_T0_DAMPED", 40.0), kPiece};
 const Case kVariant{"variant", Env("STIFF_T0_VARIANT", 10.0), kPiece};
 
-#define RLFJ_STIFF(name, c, m, table)                                                   \
-  void BM_##name(benchmark::State& state) { Run(state, c, m, table); }                 \
+#define RLFJ_STIFF(name, c, ...)                                             \
+  void BM_##name(benchmark::State& state) { Run(state, c, Config{__VA_ARGS__}); } \
   BENCHMARK(BM_##name)->Unit(benchmark::kMillisecond)->Iterations(1)
 
-RLFJ_STIFF(DampedCvodeBdf, kDamped, Method::kCvodeBdf, 0);
-RLFJ_STIFF(DampedCvodeBdfStald, kDamped, Method::kCvodeBdfStald, 0);
-RLFJ_STIFF(DampedCvodeBdfMaxOrd2, kDamped, Method::kCvodeBdfMaxOrd2, 0);
-RLFJ_STIFF(DampedCvodeBdfKlu, kDamped, Method::kCvodeBdfKlu, 0);
-RLFJ_STIFF(DampedEsdirk325, kDamped, Method::kArkDirk, ARKODE_ESDIRK325L2SA_5_2_3);
-RLFJ_STIFF(DampedEsdirk436, kDamped, Method::kArkDirk, ARKODE_ESDIRK436L2SA_6_3_4);
-RLFJ_STIFF(DampedEsdirk547, kDamped, Method::kArkDirk, ARKODE_ESDIRK547L2SA2_7_4_5);
-RLFJ_STIFF(DampedKvaerno745, kDamped, Method::kArkDirk, ARKODE_KVAERNO_7_4_5);
-RLFJ_STIFF(VariantCvodeBdf, kVariant, Method::kCvodeBdf, 0);
-RLFJ_STIFF(VariantCvodeBdfStald, kVariant, Method::kCvodeBdfStald, 0);
-RLFJ_STIFF(VariantCvodeBdfMaxOrd2, kVariant, Method::kCvodeBdfMaxOrd2, 0);
-RLFJ_STIFF(VariantCvodeBdfKlu, kVariant, Method::kCvodeBdfKlu, 0);
-RLFJ_STIFF(VariantEsdirk325, kVariant, Method::kArkDirk, ARKODE_ESDIRK325L2SA_5_2_3);
-RLFJ_STIFF(VariantEsdirk436, kVariant, Method::kArkDirk, ARKODE_ESDIRK436L2SA_6_3_4);
-RLFJ_STIFF(VariantEsdirk547, kVariant, Method::kArkDirk, ARKODE_ESDIRK547L2SA2_7_4_5);
-RLFJ_STIFF(VariantKvaerno745, kVariant, Method::kArkDirk, ARKODE_KVAERNO_7_4_5);
+// Designated initialisers in Config's member order.
+#define STALD .stald = true
+#define DIRK(t) .method = Method::kArkDirk, .dirk_table = t
+
+RLFJ_STIFF(DampedCvodeBdf, kDamped);
+RLFJ_STIFF(DampedCvodeBdfStald, kDamped, STALD);
+RLFJ_STIFF(DampedCvodeBdfMaxOrd2, kDamped, .max_order = 2);
+RLFJ_STIFF(DampedCvodeBdfKlu, kDamped, .linear = Linear::kKlu);
+RLFJ_STIFF(DampedCvodeBdfLapack, kDamped, .linear = Linear::kLapack);
+RLFJ_STIFF(DampedCvodeBdfColoured, kDamped, .coloured = true);
+RLFJ_STIFF(DampedCvodeBdfAtolCtrl1e9, kDamped, .atol_controller = 1e-9);
+RLFJ_STIFF(DampedCvodeBdfAtolVel1e9, kDamped, .atol_velocity = 1e-9);
+RLFJ_STIFF(DampedCvodeBdfNlsCoef03, kDamped, .nonlin_conv_coef = 0.3);
+RLFJ_STIFF(DampedCvodeBdfLsetup5, kDamped, .lsetup_frequency = 5);
+RLFJ_STIFF(DampedCvodeBdfDiagnose, kDamped, .diagnose = true);
+RLFJ_STIFF(DampedEsdirk325, kDamped, DIRK(ARKODE_ESDIRK325L2SA_5_2_3));
+RLFJ_STIFF(DampedEsdirk436, kDamped, DIRK(ARKODE_ESDIRK436L2SA_6_3_4));
+RLFJ_STIFF(DampedEsdirk547, kDamped, DIRK(ARKODE_ESDIRK547L2SA2_7_4_5));
+RLFJ_STIFF(DampedKvaerno745, kDamped, DIRK(ARKODE_KVAERNO_7_4_5));
+RLFJ_STIFF(VariantCvodeBdf, kVariant);
+RLFJ_STIFF(VariantCvodeBdfStald, kVariant, STALD);
+RLFJ_STIFF(VariantCvodeBdfMaxOrd2, kVariant, .max_order = 2);
+RLFJ_STIFF(VariantCvodeBdfKlu, kVariant, .linear = Linear::kKlu);
+RLFJ_STIFF(VariantCvodeBdfLapack, kVariant, .linear = Linear::kLapack);
+RLFJ_STIFF(VariantCvodeBdfStaldLapack, kVariant, STALD, .linear = Linear::kLapack);
+RLFJ_STIFF(VariantCvodeBdfColoured, kVariant, .coloured = true);
+RLFJ_STIFF(VariantCvodeBdfAtolCtrl1e9, kVariant, .atol_controller = 1e-9);
+RLFJ_STIFF(VariantCvodeBdfAtolVel1e9, kVariant, .atol_velocity = 1e-9);
+RLFJ_STIFF(VariantCvodeBdfNlsCoef03, kVariant, .nonlin_conv_coef = 0.3);
+RLFJ_STIFF(VariantCvodeBdfLsetup5, kVariant, .lsetup_frequency = 5);
+RLFJ_STIFF(VariantCvodeBdfDiagnose, kVariant, .diagnose = true);
+RLFJ_STIFF(VariantCvodeBdfStaldDiagnose, kVariant, STALD, .diagnose = true);
+RLFJ_STIFF(VariantEsdirk325, kVariant, DIRK(ARKODE_ESDIRK325L2SA_5_2_3));
+RLFJ_STIFF(VariantEsdirk436, kVariant, DIRK(ARKODE_ESDIRK436L2SA_6_3_4));
+RLFJ_STIFF(VariantEsdirk547, kVariant, DIRK(ARKODE_ESDIRK547L2SA2_7_4_5));
+RLFJ_STIFF(VariantKvaerno745, kVariant, DIRK(ARKODE_KVAERNO_7_4_5));
 
 }  // namespace
 

@@ -147,6 +147,8 @@ target_link_libraries(rlfj_runtime PUBLIC rlfj_core rlfj_robots Eigen3::Eigen nl
 # CVODE closed loop (continuous and sampled-data), baseline controllers, the
 # controller registry, scenarios and run folders.
 find_package(SUNDIALS 6 REQUIRED CONFIG)
+# LAPACK's dgetrf/dgetrs for CVODE's dense linear systems (lapack_dense_solver.h).
+pkg_check_modules(RLFJ_SIM_LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 add_library(rlfj_sim
   accuracy.cc
   accuracy_options.cc
@@ -154,6 +156,7 @@ add_library(rlfj_sim
   csv_log.cc
   explicit_runge_kutta.cc
   feedforward.cc
+  lapack_dense_solver.cc
   plant.cc
   gnuplot_quote.cc
   plots.cc
@@ -172,4 +175,4 @@ target_link_libraries(rlfj_sim
   PUBLIC rlfj_runtime rlfj_core yaml-cpp
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json
           SUNDIALS::cvode_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+          SUNDIALS::nvecserial_shared SUNDIALS::sunnonlinsolfixedpoint_shared PkgConfig::RLFJ_SIM_LAPACKE)

@@ -59,7 +59,7 @@ json OptionsJson(const SimulationOptions& o) {
               {"max_abs_error", o.stop_when.max_abs_error},
               {"max_wall_seconds", o.stop_when.max_wall_seconds}}},
             {"output_at_steps", o.output_at_steps},
-            {"integrator", "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian"}};
+            {"integrator", "CVODE BDF, Newton, dense direct (LAPACK dgetrf/dgetrs), complex-step Jacobian"}};
   if (o.mode == SimulationMode::kSampledData) {
     switch (o.inter_sample_method) {
       case InterSampleMethod::kAdamsFixedPoint:
@@ -68,7 +68,7 @@ json OptionsJson(const SimulationOptions& o) {
         break;
       case InterSampleMethod::kBdfNewton:
         j["integrator"] =
-            "CVODE BDF, Newton, dense direct (SUNLinSol_Dense), complex-step Jacobian, CVodeReInit at each sample";
+            "CVODE BDF, Newton, dense direct (LAPACK dgetrf/dgetrs), complex-step Jacobian, CVodeReInit at each sample";
         j["inter_sample_method"] = "bdf";
         break;
       case InterSampleMethod::kExplicitRungeKutta:

@@ -41,6 +41,10 @@ rlfj_add_test(time_expression_test SOURCES time_expression_test.cc LIBS rlfj_sim
 rlfj_add_test(plant_test SOURCES plant_test.cc LIBS rlfj_sim)
 rlfj_add_test(dynamics_test SOURCES dynamics_test.cc LIBS rlfj_runtime)
 rlfj_add_test(simulator_test SOURCES simulator_test.cc LIBS rlfj_sim)
+# SUNLinSol_Dense: the reference the LAPACK solver is compared with.
+find_package(SUNDIALS 6 REQUIRED CONFIG)
+rlfj_add_test(lapack_dense_solver_test SOURCES lapack_dense_solver_test.cc LIBS rlfj_sim SUNDIALS::sunlinsoldense_shared
+              SUNDIALS::sunmatrixdense_shared SUNDIALS::nvecserial_shared)
 rlfj_add_test(scenario_test SOURCES scenario_test.cc LIBS rlfj_sim)
 rlfj_add_test(run_folder_test SOURCES run_folder_test.cc LIBS rlfj_sim nlohmann_json::nlohmann_json)
 rlfj_add_test(csv_round_trip_test SOURCES csv_round_trip_test.cc LIBS rlfj_sim)
