@@ -92,6 +92,6 @@ add_executable(stiff_bench stiff_bench.cc)
 target_include_directories(stiff_bench PRIVATE ${RLFJ_SOURCE_ROOT})
 target_compile_options(stiff_bench PRIVATE ${RLFJ_BENCH_OPTIONS})
 target_compile_definitions(stiff_bench PRIVATE RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}")
-target_link_libraries(stiff_bench PRIVATE benchmark::benchmark rlfj_sim SUNDIALS::cvode_shared SUNDIALS::arkode_shared
+target_link_libraries(stiff_bench PRIVATE benchmark::benchmark rlfj_sim rlfj_verify SUNDIALS::cvode_shared SUNDIALS::arkode_shared
                       SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsolklu_shared
                       SUNDIALS::sunmatrixsparse_shared SUNDIALS::nvecserial_shared)

@@ -150,6 +150,7 @@ RLFJ_SHIPPED(paper_imi2);
 RLFJ_SHIPPED(paper_imi2_tuned);
 RLFJ_SHIPPED(paper_imi2_tuned_emk);
 RLFJ_SHIPPED(psfb_imi2_30khz);
+RLFJ_SHIPPED(psfb_puma560_gravity_1khz);  // 6-DOF PSFB at 1 kHz, 20 s
 #undef RLFJ_SHIPPED
 
 }  // namespace

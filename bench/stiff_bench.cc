@@ -3,7 +3,8 @@
 // the stabilising Table II variant (k_n2 = 0.15, k_f1 = 2, Ψ = [1.3, 3.7],
 // k = [3.05, 3.25]) on a short piece [t0, t0 + L] started on the desired
 // motion (t0 = 40 s / 10 s, length 0.02 s; STIFF_T0_DAMPED, STIFF_T0_VARIANT,
-// STIFF_PIECE and STIFF_REF_TOL override them), every method at the
+// STIFF_PIECE and STIFF_REF_TOL override them) or, with STIFF_LOG_DAMPED /
+// STIFF_LOG_VARIANT naming a run's log.csv, on the run's own state at t0, every method at the
 // scenarios' rtol = atol = 1e-10 against a CVODE BDF reference at 1e-11
 // (plant states at every 1 ms: the largest difference, counter
 // max_state_error): CVODE BDF with SUNDIALS' dense LU and the complex-step
@@ -48,6 +49,7 @@
 #include "runtime/lapack_dense_solver.h"
 #include "runtime/plant.h"
 #include "runtime/scenario.h"
+#include "verify/eigenvalues.h"
 
 namespace {
 
@@ -140,7 +142,12 @@ struct Loop {
       }
     }
   }
+  // The run's own state at t0: the row of a log.csv written by rlfj
+  // simulate (every state logged to round-trip precision) whose t is
+  // nearest t0, if `log` is set; else started on the desired motion.
+  std::string log;
   std::vector<double> Initial(double t0) const {
+    if (!log.empty()) return FromLog(t0);
     const rlfj::TrajectoryJet<double> jet = sc.trajectory->At(t0);
     rlfj::MotorFeedforward<double> ff;
     rlfj::FlexibleJointFeedforward(*sc.robot, sc.plant).Evaluate(jet, &ff);
@@ -150,6 +157,38 @@ struct Loop {
     std::vector<double> xc(static_cast<size_t>(nc));
     sc.controller->InitialState(t0, jet, X.data(), X.data() + 2 * n, xc.data());
     X.insert(X.end(), xc.begin(), xc.end());
+    return X;
+  }
+  std::vector<double> FromLog(double t0) const {
+    std::ifstream in(log);
+    if (!in) throw std::runtime_error("stiff_bench: cannot read " + log);
+    auto split = [](const std::string& line) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+      return cells;
+    };
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> header = split(line);
+    std::vector<std::string> best;
+    double best_dt = HUGE_VAL;
+    while (std::getline(in, line)) {
+      std::vector<std::string> row = split(line);
+      if (row.empty()) continue;
+      const double dt = std::abs(std::stod(row[0]) - t0);
+      if (dt < best_dt) best_dt = dt, best = std::move(row);
+    }
+    std::vector<std::string> names;
+    for (const char* b : {"q", "qdot", "q_m", "q_mdot"})
+      for (int i = 1; i <= n; ++i) names.push_back(b + std::to_string(i));
+    for (const std::string& c : sc.controller->state_names()) names.push_back(c);
+    std::vector<double> X;
+    for (const std::string& name : names) {
+      const auto at = std::find(header.begin(), header.end(), name);
+      if (at == header.end()) throw std::runtime_error("stiff_bench: no column " + name + " in " + log);
+      X.push_back(std::stod(best[static_cast<size_t>(at - header.begin())]));
+    }
     return X;
   }
 };
@@ -215,6 +254,7 @@ struct Result {
   std::vector<std::vector<double>> rows;  // plant states at every output
   long steps = 0, rhs = 0, jacs = 0, etf = 0, ncf = 0, nni = 0, setups = 0;
   std::vector<long> limiting;  // per state: steps where it had the largest weighted local error
+  std::vector<long> orders = std::vector<long>(6, 0);  // steps taken at each BDF order (diagnosis)
   bool ok = true;
 };
 
@@ -328,6 +368,9 @@ Result Integrate(Loop* loop, const Config& cf, double t0, double L, double tol, 
           if (std::abs(NV_Ith_S(ele, i) * NV_Ith_S(ewt, i)) > std::abs(NV_Ith_S(ele, worst) * NV_Ith_S(ewt, worst)))
             worst = i;
         ++r.limiting[worst];
+        int q = 0;
+        CVodeGetLastOrder(mem, &q);
+        ++r.orders[static_cast<size_t>(std::clamp(q, 0, 5))];
       } while (t < tout);
     } else {
       const int flag = ark ? ARKStepEvolve(mem, tout, y, &t, ARK_NORMAL) : CVode(mem, tout, y, &t, CV_NORMAL);
@@ -392,6 +435,7 @@ Piece& GetPiece(const Case& c) {
   Piece p;
   p.s = std::make_unique<rlfj::Scenario>(Load(c.scenario));
   p.loop = std::make_unique<Loop>(*p.s);
+  if (const char* log = std::getenv(c.scenario == "variant" ? "STIFF_LOG_VARIANT" : "STIFF_LOG_DAMPED")) p.loop->log = log;
   p.sparsity = MeasureSparsity(p.loop.get(), c.t0, p.loop->Initial(c.t0));
   p.ref = Integrate(p.loop.get(), Config{}, c.t0, c.L, kReferenceTolerance, 0);
   return pieces.emplace(key, std::move(p)).first->second;
@@ -424,6 +468,7 @@ void Run(benchmark::State& state, Case c, Config cf) {
     const int n = p.loop->n;
     const char* plant[] = {"q", "qdot", "q_m", "qdot_m"};
     const std::vector<std::string> names = p.s->controller->state_names();
+    for (int q = 1; q <= 5; ++q) state.counters["order" + std::to_string(q)] = static_cast<double>(r.orders[q]);
     for (int i = 0; i < p.loop->N; ++i) {
       if (r.limiting[i] == 0) continue;
       std::string name = i < 4 * n ? std::string(plant[i / n]) + std::to_string(i % n + 1) : names[i - 4 * n];
@@ -431,6 +476,40 @@ void Run(benchmark::State& state, Case c, Config cf) {
     }
   }
 }
+
+// The closed loop's spectrum at the piece's initial state (balanced LAPACK
+// solver): the fastest mode, and the fast modes (|lambda| > 1e5 1/s) with the
+// least damping ratio -Re/|lambda| -- a lightly damped fast pair that the
+// trajectory keeps exciting has to be resolved by the step at any order.
+void Spectrum(benchmark::State& state, Case c) {
+  Piece& p = GetPiece(c);
+  const int N = p.loop->N;
+  const std::vector<double> X = p.loop->Initial(c.t0);
+  Eigen::MatrixXd J(N, N);
+  std::vector<rlfj::verify::Eigenvalue> ev;
+  for (auto _ : state) {
+    p.loop->Jacobian(c.t0, X.data(), J.data());
+    ev = rlfj::verify::BalancedEigenvalues(J);
+  }
+  double fastest = 0, least_zeta = HUGE_VAL, least_abs = 0, least_im = 0;
+  int fast = 0;
+  for (const auto& e : ev) {
+    const double a = std::abs(e.value);
+    fastest = std::max(fastest, a);
+    if (a > 1e5) {
+      ++fast;
+      const double zeta = -e.value.real() / a;
+      if (zeta < least_zeta) least_zeta = zeta, least_abs = a, least_im = std::abs(e.value.imag());
+    }
+  }
+  state.counters["fastest_abs"] = fastest;
+  state.counters["fast_modes"] = fast;
+  state.counters["least_damped_zeta"] = least_zeta;
+  state.counters["least_damped_abs"] = least_abs;
+  state.counters["least_damped_im"] = least_im;
+}
+void BM_DampedSpectrum(benchmark::State& state);
+void BM_VariantSpectrum(benchmark::State& state);
 
 double Env(const char* name, double fallback) { return std::getenv(name) ? std::atof(std::getenv(name)) : fallback; }
 const Case kDamped{"damped", Env("STIFF_T0_DAMPED", 40.0), kPiece};
@@ -444,6 +523,10 @@ const Case kVariant{"variant", Env("STIFF_T0_VARIANT", 10.0), kPiece};
 #define STALD .stald = true
 #define DIRK(t) .method = Method::kArkDirk, .dirk_table = t
 
+void BM_DampedSpectrum(benchmark::State& state) { Spectrum(state, kDamped); }
+void BM_VariantSpectrum(benchmark::State& state) { Spectrum(state, kVariant); }
+BENCHMARK(BM_DampedSpectrum)->Iterations(1);
+BENCHMARK(BM_VariantSpectrum)->Iterations(1);
 RLFJ_STIFF(DampedCvodeBdf, kDamped);
 RLFJ_STIFF(DampedCvodeBdfStald, kDamped, STALD);
 RLFJ_STIFF(DampedCvodeBdfMaxOrd2, kDamped, .max_order = 2);
