@@ -7,9 +7,9 @@
 # chirp. k_n3..k_n6 are as printed. Same gains as scenarios/paper_imi2_stiff.yaml
 # (its first second, with the accuracy check); here the whole run that
 # issue 15 times (docs/simulation.md, "Stiff continuous runs"). The closed
-# loop is stiff (|lambda| up to ~5e6 1/s) and its steps are set by the
-# fast modes it keeps exciting: tens of millions of CVODE steps, many minutes;
-# not part of scripts/demo or of the tests.
+# loop is stiff (|lambda| up to ~5e6 1/s): 0.7 M CVODE steps, about 30 s of
+# CPU with the atol below; not part of scripts/demo; its first 0.2 s is
+# tests/stiff_variant_test.
 name: paper_imi2_variant_continuous
 description: Table II with k_n2 = 0.15, k_f1 = 2, Psi = [1.3, 3.7], k = [3.05, 3.25]; eq. (98) chirp, continuous, 20 s
 robot: imi2
@@ -44,7 +44,15 @@ duration: 20
 mode: continuous
 tolerances:
   rtol: 1e-10
-  atol: 1e-10
+  # One atol per closed-loop state: q, qdot, q_m, qdot_m (2 each), then the
+  # 40 controller states. 1e-9 on the velocities, 1e-10 elsewhere: with 1e-10
+  # on every state the steps are chosen for qdot_m2's error and shrink to
+  # ~0.3 us; the run did not finish (t = 13.59 s after 419 s CPU). With this
+  # vector it finishes (0.7 M steps); its states are as far from an
+  # rtol = atol = 1e-11 run as the uniform 1e-10's within a factor 1.5, its
+  # logged u 2-4x further (docs/simulation.md, "Stiff continuous runs").
+  atol: [1e-10, 1e-10, 1e-9, 1e-9, 1e-10, 1e-10, 1e-9, 1e-9,
+         1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10]
   max_steps: 5000000
 outputs:
   log_rate: 100

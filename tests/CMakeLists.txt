@@ -46,6 +46,7 @@ find_package(SUNDIALS 6 REQUIRED CONFIG)
 rlfj_add_test(lapack_dense_solver_test SOURCES lapack_dense_solver_test.cc LIBS rlfj_sim SUNDIALS::sunlinsoldense_shared
               SUNDIALS::sunmatrixdense_shared SUNDIALS::nvecserial_shared)
 rlfj_add_test(scenario_test SOURCES scenario_test.cc LIBS rlfj_sim)
+rlfj_add_test(stiff_variant_test SOURCES stiff_variant_test.cc LIBS rlfj_sim)
 rlfj_add_test(run_folder_test SOURCES run_folder_test.cc LIBS rlfj_sim nlohmann_json::nlohmann_json)
 rlfj_add_test(csv_round_trip_test SOURCES csv_round_trip_test.cc LIBS rlfj_sim)
 rlfj_add_test(accuracy_test SOURCES accuracy_test.cc LIBS rlfj_sim nlohmann_json::nlohmann_json)
