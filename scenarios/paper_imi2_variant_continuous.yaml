@@ -49,7 +49,7 @@ tolerances:
   # on every state the steps are chosen for qdot_m2's error and shrink to
   # ~0.3 us; the run did not finish (t = 13.59 s after 419 s CPU). With this
   # vector it finishes (0.7 M steps); its states are as far from an
-  # rtol = atol = 1e-11 run as the uniform 1e-10's within a factor 1.5, its
+  # rtol = atol = 1e-11 run as the uniform 1e-10's within a factor 2, its
   # logged u 2-4x further (docs/simulation.md, "Stiff continuous runs").
   atol: [1e-10, 1e-10, 1e-9, 1e-9, 1e-10, 1e-10, 1e-9, 1e-9,
          1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10]
