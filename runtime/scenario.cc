@@ -88,12 +88,19 @@ void CheckFirstEvaluation(const YamlField& root, const Scenario& s) {
   if (!AllFinite(ff.q_md) || !AllFinite(ff.qdot_md))
     trajectory.Fail(fmt::format("the motor motion q_md this trajectory needs is not finite at t0 = {:g} s", t0));
   const InitialState& init = s.initial;
+  std::vector<double> held_q_m(n);
+  if (init.held_equilibrium) {
+    std::vector<double> G(n);
+    s.robot->f.gravity(jet[0].data(), s.plant.theta.data(), G.data());
+    for (size_t i = 0; i < n; ++i) held_q_m[i] = jet[0][i] + G[i] / s.plant.K_m[i];
+  }
   const std::vector<double>& q = init.q.empty() ? jet[0] : init.q;
-  const std::vector<double>& q_m = init.q_m.empty() ? ff.q_md : init.q_m;
+  const std::vector<double>& q_m = init.held_equilibrium ? held_q_m : init.q_m.empty() ? ff.q_md : init.q_m;
   std::vector<double> x(static_cast<size_t>(s.controller->num_states())), u(n), x_dot(x.size());
   s.controller->InitialState(t0, jet, q.data(), q_m.data(), x.data());
   const YamlField gains = root["controller"]["gains"].present() ? root["controller"]["gains"] : root["controller"];
   if (!AllFinite(x)) gains.Fail(fmt::format("the controller's initial state is not finite at t0 = {:g} s", t0));
+
   const ControllerStatus status = s.controller->Evaluate(t0, jet, q.data(), q_m.data(), x.data(), u.data(), x_dot.data());
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(u[i]))
@@ -118,7 +125,7 @@ std::shared_ptr<const Trajectory> ReadTrajectory(const YamlField& f, size_t n, s
     return std::make_shared<SmoothStartEnvelope>(p);
   }
   if (*type == "fourier") {
-    f.CheckKeys({"type", "omega_f", "joints"});
+    f.CheckKeys({"type", "omega_f", "joints", "c"});
     const double omega_f = f.Require("omega_f").AsDoubleIn(0, L::kMaxFrequency);
     if (!(omega_f > 0)) f["omega_f"].Fail("must be positive");
     const YamlField joints = f.Require("joints");
@@ -139,6 +146,11 @@ std::shared_ptr<const Trajectory> ReadTrajectory(const YamlField& f, size_t n, s
       fj.a = Bounded(a, a.node().size(), -L::kMaxAngle, L::kMaxAngle);
       fj.b = Bounded(b, b.node().size(), -L::kMaxAngle, L::kMaxAngle);
       js.push_back(fj);
+    }
+    if (const YamlField c = f["c"]; c.present()) {
+      const double rate = c.AsDoubleIn(0, L::kMaxStartRate);
+      if (!(rate > 0)) c.Fail("must be positive (the start envelope's rate, 1/s^4)");
+      return std::make_shared<SmoothStartFourier>(omega_f, js, rate);
     }
     return std::make_shared<FourierTrajectory>(omega_f, js);
   }
@@ -176,7 +188,14 @@ void ReadPlantOverrides(const YamlField& f, const RobotModel& robot, Scenario* s
   }
 }
 
+// A mapping (any subset of q, qdot, q_m, q_mdot) or the word held_equilibrium.
 void ReadInitialState(const YamlField& f, size_t n, InitialState* init) {
+  if (f.node().IsScalar()) {
+    if (f.AsString() != "held_equilibrium")
+      f.Fail("expected 'held_equilibrium' or a mapping with any of q, qdot, q_m, q_mdot, got '" + f.AsString() + "'");
+    init->held_equilibrium = true;
+    return;
+  }
   f.CheckKeys({"q", "qdot", "q_m", "q_mdot"});
   const std::pair<const char*, std::vector<double>*> blocks[] = {
       {"q", &init->q}, {"qdot", &init->qdot}, {"q_m", &init->q_m}, {"q_mdot", &init->q_mdot}};

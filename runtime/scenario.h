@@ -31,7 +31,8 @@ namespace rlfj {
 //     amplitude: 1.0                  #   A, ω, c: one value or one per joint
 //     omega: 2.5                      #   (defaults 1.0 rad, 2.5 rad/s, 0.01 1/s^4)
 //     c: 0.01
-//     # type: fourier   -> omega_f: 0.4, joints: [{offset: 0, a: [..], b: [..]}, ...]
+//     # type: fourier   -> omega_f: 0.4, joints: [{offset: 0, a: [..], b: [..]}, ...],
+//     #                    optionally c: 0.1 (the excursion times 1 − e^{−c t⁴}: a start at rest)
 //     # type: expression -> q_d: ["0.5*sin(2*t)", ...]  (GiNaC syntax in t)
 //   duration: 60                      # s (t0: 0 by default)
 //   mode: continuous                  # or sampled
@@ -48,6 +49,8 @@ namespace rlfj {
 //   torque_limit: [50, 10]            # N m       }
 //   initial_state: {q: [..], qdot: [..], q_m: [..], q_mdot: [..]}  # any subset; the rest
 //                                     # from the desired motion (see InitialState)
+//   initial_state: held_equilibrium   # or: at rest at q_d(t0), q_m = q + K_m^-1 G(q), the
+//                                     # controller's states settled (InitialState)
 //   tolerances: {rtol: 1e-10, atol: 1e-10, max_steps: 200000}    # atol: one value or one
 //                                     # per closed-loop state
 //                                     # stability_limit_detection: false (CVODE BDF's

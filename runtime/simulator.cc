@@ -544,6 +544,18 @@ void Validate(const Plant& plant, const Controller& controller, const Trajectory
 // Plant state at t0, defaults from the desired motion.
 std::vector<double> InitialPlantState(const Plant& plant, const TrajectoryJet<double>& jet0, const InitialState& init) {
   const size_t n = static_cast<size_t>(plant.dof());
+  if (init.held_equilibrium) {
+    if (!init.q.empty() || !init.qdot.empty() || !init.q_m.empty() || !init.q_mdot.empty())
+      throw std::invalid_argument("simulate: a held-equilibrium start takes no initial q, qdot, q_m or q_mdot");
+    if (jet0[0].size() != n) throw std::invalid_argument(fmt::format("simulate: initial q needs {} entries", n));
+    std::vector<double> G(n), x(4 * n, 0.0);
+    plant.robot().f.gravity(jet0[0].data(), plant.parameters().theta.data(), G.data());
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = jet0[0][i];
+      x[2 * n + i] = jet0[0][i] + G[i] / plant.parameters().K_m[i];
+    }
+    return x;
+  }
   MotorFeedforward<double> ff;
   FlexibleJointFeedforward(plant.robot(), plant.parameters()).Evaluate(jet0, &ff);
   const std::vector<double>* defaults[4] = {&jet0[0], &jet0[1], &ff.q_md, &ff.qdot_md};
@@ -557,6 +569,14 @@ std::vector<double> InitialPlantState(const Plant& plant, const TrajectoryJet<do
     x.insert(x.end(), v.begin(), v.end());
   }
   return x;
+}
+
+// The torque that keeps the actuators of a plant at rest in x: K_m (q_m − q).
+std::vector<double> HeldTorque(const Plant& plant, const double* x) {
+  const int n = plant.dof();
+  std::vector<double> u(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) u[i] = plant.parameters().K_m[i] * (x[2 * n + i] - x[i]);
+  return u;
 }
 
 // Assembles log rows.
@@ -604,6 +624,7 @@ struct RunContext {
   SimulationObserver* observer;
   std::vector<double> x_plant0;
   Clock::time_point start;
+  bool held_equilibrium;
 };
 
 SimulationResult RunContinuous(const RunContext& c) {
@@ -615,6 +636,10 @@ SimulationResult RunContinuous(const RunContext& c) {
   std::vector<double> x_c(static_cast<size_t>(nc));
   TrajectoryJet<double> jet = c.trajectory.At(c.o.t0);
   c.controller.InitialState(c.o.t0, jet, X0.data(), X0.data() + 2 * n, x_c.data());
+  if (c.held_equilibrium) {
+    const std::vector<double> u_held = HeldTorque(c.plant, X0.data());
+    SettleControllerState(c.controller, c.o.t0, jet, X0.data(), X0.data() + 2 * n, u_held.data(), x_c.data());
+  }
   X0.insert(X0.end(), x_c.begin(), x_c.end());
 
   Integrator integ(&loop, c.o.t0, X0, c.o, InterSampleMethod::kBdfNewton);
@@ -703,6 +728,12 @@ SimulationResult RunSampled(const RunContext& c) {
   const double* x0 = c.x_plant0.data();
   sensor.Measure(n, x0, x0 + 2 * n, q_meas.data(), q_m_meas.data());
   c.controller.InitialState(o.t0, jet, q_meas.data(), q_m_meas.data(), x_c.data());
+  if (c.held_equilibrium) {
+    const std::vector<double> u_held = HeldTorque(c.plant, x0);
+    // At the configuration it is held at, not at its quantised sample: with
+    // e = 0 exactly every filter has its steady state.
+    SettleControllerState(c.controller, o.t0, jet, x0, x0 + 2 * n, u_held.data(), x_c.data());
+  }
 
   std::vector<double> X0 = c.x_plant0;
   if (exact) X0.insert(X0.end(), x_c.begin(), x_c.end());
@@ -790,6 +821,54 @@ SimulationResult RunSampled(const RunContext& c) {
 
 }  // namespace
 
+double SettleControllerState(const Controller& controller, double t0, const TrajectoryJet<double>& jet,
+                             const double* q, const double* q_m, const double* u_held, double* x) {
+  const int n = controller.dof(), nc = controller.num_states(), rows = nc + (u_held ? n : 0);
+  std::vector<double> u(static_cast<size_t>(n)), f(static_cast<size_t>(nc));
+  Eigen::VectorXd r(rows);
+  // r = (ẋ, u − u_held); false when the controller fails or is not finite.
+  auto residual = [&](const double* at) {
+    if (!controller.Evaluate(t0, jet, q, q_m, at, u.data(), f.data()).ok || !AllFinite(f.data(), f.size()) ||
+        !AllFinite(u.data(), u.size()))
+      return false;
+    for (int i = 0; i < nc; ++i) r(i) = f[i];
+    for (int i = 0; u_held && i < n; ++i) r(nc + i) = u[i] - u_held[i];
+    return true;
+  };
+  if (!residual(x)) return HUGE_VAL;
+  double size = r.lpNorm<Eigen::Infinity>();
+  if (rows == 0 || size == 0) return size;
+  TrajectoryJet<Complex> jet_c;
+  for (int k = 0; k < 5; ++k) jet_c[k].assign(jet[k].begin(), jet[k].end());
+  const std::vector<Complex> q_c(q, q + n), q_m_c(q_m, q_m + n);
+  std::vector<Complex> x_c(static_cast<size_t>(nc)), u_c(static_cast<size_t>(n)), f_c(static_cast<size_t>(nc));
+  std::vector<double> trial(static_cast<size_t>(nc));
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const Eigen::VectorXd r0 = r;
+    Eigen::MatrixXd J(rows, nc);
+    for (int j = 0; j < nc; ++j) {
+      for (int i = 0; i < nc; ++i) x_c[i] = x[i];
+      x_c[j] += Complex(0, kComplexStep);
+      if (!controller.Evaluate(t0, jet_c, q_c.data(), q_m_c.data(), x_c.data(), u_c.data(), f_c.data()).ok)
+        return size;
+      for (int i = 0; i < nc; ++i) J(i, j) = f_c[i].imag() / kComplexStep;
+      for (int i = 0; u_held && i < n; ++i) J(nc + i, j) = u_c[i].imag() / kComplexStep;
+    }
+    const Eigen::VectorXd step = J.completeOrthogonalDecomposition().solve(-r0);
+    for (int i = 0; i < nc; ++i) trial[i] = x[i] + step(i);
+    const bool ok = residual(trial.data());
+    const double next = ok ? r.lpNorm<Eigen::Infinity>() : HUGE_VAL;
+    if (!(next < size)) {  // rounding level reached
+      residual(x);
+      break;
+    }
+    std::copy(trial.begin(), trial.end(), x);
+    size = next;
+    if (size == 0) break;
+  }
+  return size;
+}
+
 std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vector<std::string>& controller_states,
                                     const std::vector<std::string>& controller_outputs) {
   std::vector<std::string> c = {"t"};
@@ -812,7 +891,7 @@ SimulationResult Simulate(const Plant& plant, const Controller& controller, cons
   Validate(plant, controller, trajectory, options, N);
   const auto start = Clock::now();
   RunContext c{plant, controller, trajectory, options, observer,
-               InitialPlantState(plant, trajectory.At(options.t0), initial), start};
+               InitialPlantState(plant, trajectory.At(options.t0), initial), start, initial.held_equilibrium};
   if (observer)
     observer->Begin(LogColumns(plant.dof(), options.mode, controller.state_names(), controller.output_names()));
   SimulationResult r = sampled ? RunSampled(c) : RunContinuous(c);

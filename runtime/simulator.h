@@ -157,9 +157,27 @@ struct SimulationOptions {
 // q = q_d(t0), q̇ = q̇_d(t0), q_m = q_md(t0), q̇_m = q̇_md(t0) (see
 // FlexibleJointFeedforward), so that a perfect controller has nothing to
 // correct.
+//
+// held_equilibrium instead starts the plant at rest at q_d(t0), deflected
+// by the static load, q_m = q + K_m⁻¹ G(q), and the controller from
+// SettleControllerState at its first measurement (the vectors must then be
+// empty).
 struct InitialState {
   std::vector<double> q, qdot, q_m, q_mdot;
+  bool held_equilibrium = false;
 };
+
+// Moves the controller state x to where ẋ = 0 and, given u_held (the torque
+// K_m (q_m − q) that keeps the actuators at rest), u = u_held, with the
+// measurements q, q_m and the desired jet held (t0): Gauss–Newton steps with
+// the complex-step Jacobian, minimum-norm least squares (directions the
+// residual does not depend on, e.g. the estimates when Γ = 0, stay where
+// they are), stopped when a step no longer reduces the largest residual.
+// Returns that residual (HUGE_VAL when the controller fails at x). The
+// paper's initial state (InitialState) has the filters at 0, far from their
+// steady state under a static load.
+double SettleControllerState(const Controller& controller, double t0, const TrajectoryJet<double>& jet,
+                             const double* q, const double* q_m, const double* u_held, double* x);
 
 // CVODE's counters, summed over every CVodeReInit in sampled-data mode
 // (CVodeReInit resets them).

@@ -126,6 +126,26 @@ void FourierJet(double omega_f, const std::vector<FourierJoint>& joints, S t, Tr
   }
 }
 
+// q_d = offset + g s with g = 1 − e^{−c t⁴} and s the series' excursion, by
+// Leibniz's rule on the series' own jet.
+template <typename S>
+void SmoothStartFourierJet(const FourierTrajectory& series, double c, S t, TrajectoryJet<S>* jet) {
+  series.Evaluate(t, jet);
+  const StartRamp<S> r(c, t);
+  const S env[5] = {r.one_minus_g, -r.g[1], -r.g[2], -r.g[3], -r.g[4]};
+  static constexpr double kBinomial[5][5] = {
+      {1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 1, 0, 0}, {1, 3, 3, 1, 0}, {1, 4, 6, 4, 1}};
+  for (size_t i = 0; i < series.joints().size(); ++i) {
+    const double offset = series.joints()[i].offset;
+    const S s[5] = {(*jet)[0][i] - offset, (*jet)[1][i], (*jet)[2][i], (*jet)[3][i], (*jet)[4][i]};
+    for (int k = 0; k < 5; ++k) {
+      S sum = 0.0;
+      for (int j = 0; j <= k; ++j) sum += kBinomial[k][j] * env[j] * s[k - j];
+      (*jet)[k][i] = k == 0 ? offset + sum : sum;
+    }
+  }
+}
+
 }  // namespace
 
 SmoothStartChirp::SmoothStartChirp(SmoothStartParameters p) : p_(std::move(p)) { CheckSmoothStart(p_); }
@@ -166,6 +186,20 @@ void FourierTrajectory::Evaluate(double t, TrajectoryJet<double>* jet) const {
 }
 void FourierTrajectory::Evaluate(std::complex<double> t, TrajectoryJet<std::complex<double>>* jet) const {
   FourierJet(omega_f_, joints_, t, jet);
+}
+
+SmoothStartFourier::SmoothStartFourier(double omega_f, std::vector<FourierJoint> joints, double c)
+    : series_(omega_f, std::move(joints)), c_(c) {
+  if (!(c_ > 0)) throw std::invalid_argument("Fourier trajectory: the start rate c must be positive");
+}
+std::string SmoothStartFourier::description() const {
+  return series_.description() + fmt::format("; excursion times (1 - exp(-{:g} t^4))", c_);
+}
+void SmoothStartFourier::Evaluate(double t, TrajectoryJet<double>* jet) const {
+  SmoothStartFourierJet(series_, c_, t, jet);
+}
+void SmoothStartFourier::Evaluate(std::complex<double> t, TrajectoryJet<std::complex<double>>* jet) const {
+  SmoothStartFourierJet(series_, c_, t, jet);
 }
 
 // A straight-line program for one expression in t: each instruction writes

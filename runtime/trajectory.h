@@ -100,6 +100,26 @@ class FourierTrajectory final : public Trajectory {
   std::vector<FourierJoint> joints_;
 };
 
+// The Fourier series with the start envelope of eq. (98) on its excursion:
+//   q_d = offset + (1 − e^{−c t⁴}) Σ_k (a_k sin(k ω_f t) + b_k cos(k ω_f t)).
+// With b = 0 every derivative q̇_d..q_d^(4) is 0 at t = 0, so a plant that
+// starts at rest at the offset starts on the desired motion.
+class SmoothStartFourier final : public Trajectory {
+ public:
+  // Throws std::invalid_argument as FourierTrajectory does, or for c <= 0.
+  SmoothStartFourier(double omega_f, std::vector<FourierJoint> joints, double c);
+  const FourierTrajectory& series() const { return series_; }
+  double c() const { return c_; }
+  int dof() const override { return series_.dof(); }
+  std::string description() const override;
+  void Evaluate(double t, TrajectoryJet<double>* jet) const override;
+  void Evaluate(std::complex<double> t, TrajectoryJet<std::complex<double>>* jet) const override;
+
+ private:
+  FourierTrajectory series_;
+  double c_;
+};
+
 // A user expression q_d,i(t) per joint (TimeExpression: parsed once, its
 // derivatives by truncated Taylor arithmetic, exact up to rounding).
 class ExpressionTrajectory final : public Trajectory {

@@ -12,6 +12,11 @@
 #   2. the same set written per joint, --max-factor 100, 800 evaluations:
 #      radius 105 -> 0.999563 (stable sampled), continuous rightmost mode
 #      -0.439 +- 1.951j rad/s, fastest |lambda| 3905 1/s.
+# Start: the excursion is ramped in by (1 - exp(-0.05 t^4)) (trajectory c),
+# so q_d starts at rest at the offsets, and the arm starts held there
+# (initial_state: held_equilibrium: q_m = q + K_m^-1 G(q), the controller's
+# filters settled). Without both, the filters start at 0 and the first
+# 0.35 s needed up to 4 645 N m (docs/arms.md).
 # Adaptation is off (Gamma = 0) and the estimates start at the nominal model:
 # with Gamma = 1e-3 on Phi_v the same run drifts to 55 deg of error
 # (docs/arms.md), so no adaptation gain has been found for this arm yet.
@@ -44,6 +49,7 @@ controller:
 trajectory:
   type: fourier
   omega_f: 0.6283185307179586
+  c: 0.05
   joints:
     - {offset: 0.0, a: [0.3, 0.1], b: [0, 0]}
     - {offset: -0.6, a: [0.2, -0.1], b: [0, 0]}
@@ -51,6 +57,7 @@ trajectory:
     - {offset: 0.0, a: [0.3, 0.1], b: [0, 0]}
     - {offset: 0.6, a: [0.2, -0.1], b: [0, 0]}
     - {offset: 0.0, a: [0.3, 0.1], b: [0, 0]}
+initial_state: held_equilibrium
 duration: 20
 mode: continuous
 outputs:

@@ -501,6 +501,44 @@ TEST(SimulatorTest, TooManyStepsIsACvodeFailure) {
   EXPECT_EQ(rec.rows.size(), 1u);  // the initial state only
 }
 
+// initial_state: held_equilibrium on a gravity-loaded joint held at q = 0.5:
+// the plant starts deflected by the static load, K_m (q_m − q) = m g l sin q,
+// and with the controller's states settled the loop stays there: u = m g l
+// sin q and e = 0 for the whole run (to the integrator's tolerance). The
+// default start, the same plant state with the filters at the paper's zero
+// initial state, leaves that equilibrium (the start transient this option
+// removes).
+TEST(SimulatorTest, HeldEquilibriumStartStaysAtTheStaticDeflection) {
+  const std::string base = R"(robot: spong1
+controller:
+  name: psfb
+  gains: {k: 2, Psi: 1, k_L: 10, k_m: 10, alpha1: 1, alpha2: 1, alpha3: 1, k_f1: 2, k_f2: 4,
+          k_n2: 1e-3, k_n3: 1e-3, k_n4: 1e-3, k_n5: 1e-3, k_n6: 1e-3, Gamma: 0, Gamma_L: 0, Gamma_f: 0,
+          Phi_v_hat0: nominal, theta_L_hat0: nominal, theta_f_hat0: nominal}
+trajectory: {type: fourier, omega_f: 1, joints: [{offset: 0.5, a: [], b: []}]}
+duration: 1
+outputs: {log_rate: 100}
+)";
+  const double mgl = 10, K_m = 100, held = mgl * std::sin(0.5);
+  double worst_u[2] = {0, 0}, worst_e[2] = {0, 0};
+  for (int held_start = 0; held_start < 2; ++held_start) {
+    const Scenario s = ParseScenario(base + (held_start ? "initial_state: held_equilibrium\n" : ""), "held.yaml");
+    EXPECT_EQ(s.initial.held_equilibrium, held_start == 1);
+    Recorder rec;
+    const SimulationResult r =
+        Simulate(Plant(*s.robot, s.plant), *s.controller, *s.trajectory, s.initial, s.options, &rec);
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_NEAR(rec.rows[0][rec.Col("deflection1")], held / K_m, 1e-15);
+    for (const auto& row : rec.rows) {
+      worst_u[held_start] = std::max(worst_u[held_start], std::abs(row[rec.Col("u1")] - held));
+      worst_e[held_start] = std::max(worst_e[held_start], std::abs(row[rec.Col("e1")]));
+    }
+  }
+  EXPECT_LT(worst_u[1], 1e-6 * held);
+  EXPECT_LT(worst_e[1], 1e-9);
+  EXPECT_GT(worst_u[0], 0.1 * held);  // the default start does leave it
+}
+
 TEST(SimulatorTest, RejectsInconsistentOptions) {
   Scenario s = ShippedRigidPd(1.0);
   const Plant plant(*s.robot, s.plant);

@@ -43,6 +43,10 @@ std::vector<Case> AllTrajectories() {
       {"fourier", std::make_shared<FourierTrajectory>(0.7, std::vector<FourierJoint>{
                                                               {0.2, {0.5, -0.1, 0.05}, {0.0, 0.3, -0.02}},
                                                               {-0.4, {0.1}, {0.2}}})},
+      {"fourier_smooth_start",
+       std::make_shared<SmoothStartFourier>(0.7, std::vector<FourierJoint>{{0.2, {0.5, -0.1, 0.05}, {0.0, 0.3, -0.02}},
+                                                                           {-0.4, {0.1}, {0.2}}},
+                                            0.3)},
       {"expression", std::shared_ptr<Trajectory>(
                          Expression({"0.3*sin(2*t)*exp(-t/5) + atan(t - 1) + abs(t - 2.5)^3",
                                      "sqrt(1 + t^2) - log(2 + cos(t)) + tanh(t/3)/(1 + t^2)"}))},
@@ -105,6 +109,26 @@ TEST(TrajectoryTest, FourierMatchesSymbolicDerivatives) {
     const auto a = f.At(t), b = e->At(t);
     for (int k = 0; k < 5; ++k) EXPECT_NEAR(a[k][0], b[k][0], 1e-12) << "t=" << t << " k=" << k;
   }
+}
+
+// The Fourier series with the start envelope (fourier with c) against GiNaC
+// differentiating the same expression; with sine terms only it starts at rest
+// at its offsets: q_d = offset, every derivative 0 at t = 0.
+TEST(TrajectoryTest, SmoothStartFourierMatchesSymbolicDerivativesAndStartsAtRest) {
+  const SmoothStartFourier f(0.9, {{0.25, {0.5, -0.2}, {0.1, 0.3}}}, 0.05);
+  const auto e = Expression(
+      {"0.25 + (1 - exp(-0.05*t^4))*(0.5*sin(0.9*t) + 0.1*cos(0.9*t) - 0.2*sin(1.8*t) + 0.3*cos(1.8*t))"});
+  for (double t = -3.0; t <= 20.0; t += 0.53) {
+    const auto a = f.At(t), b = e->At(t);
+    for (int k = 0; k < 5; ++k)
+      EXPECT_NEAR(a[k][0], b[k][0], 1e-11 * std::max(1.0, std::abs(b[k][0]))) << "t=" << t << " k=" << k;
+  }
+  const auto rest = SmoothStartFourier(0.9, {{0.25, {0.5, -0.2}, {0, 0}}, {-1.0, {0.1}, {0}}}, 0.05).At(0.0);
+  EXPECT_EQ(rest[0][0], 0.25);
+  EXPECT_EQ(rest[0][1], -1.0);
+  for (int k = 1; k < 5; ++k)
+    for (double v : rest[k]) EXPECT_EQ(v, 0.0) << "k=" << k;
+  EXPECT_THROW(SmoothStartFourier(0.9, {{0.0, {0.5}, {0}}}, 0.0), std::invalid_argument);
 }
 
 // "Smooth start": q_d and its first four derivatives vanish at t = 0 (both

@@ -197,6 +197,13 @@ add("scenarios", "q_d_log_at_t0.yaml", s("  type: smooth_start_envelope\n  ampli
 add("scenarios", "q_d_power_tower.yaml", s("  type: smooth_start_envelope\n  amplitude: 1.0\n", '  type: expression\n  q_d: ["10^(10^10)*t", "0"]\n'), "trajectory.q_d[0]")
 add("scenarios", "q_d_rational_bomb.yaml", s("  type: smooth_start_envelope\n  amplitude: 1.0\n", '  type: expression\n  q_d: ["1e-99999999*t", "0"]\n'), "trajectory.q_d[0]")
 add("scenarios", "fourier_too_many_harmonics.yaml", s("  type: smooth_start_envelope\n  amplitude: 1.0\n", "  type: fourier\n  omega_f: 1\n  joints:\n    - {a: [" + ",".join(["0"] * 1001) + "], b: [" + ",".join(["0"] * 1001) + "]}\n    - {a: [0], b: [0]}\n"), "trajectory.joints[0].a")
+FOURIER = "  type: fourier\n  omega_f: 1\n  joints:\n    - {a: [0.1], b: [0]}\n    - {a: [0.1], b: [0]}\n"
+# The start envelope's rate (fourier with c) must be positive and finite.
+add("scenarios", "fourier_c_zero.yaml", s("  type: smooth_start_envelope\n  amplitude: 1.0\n", FOURIER + "  c: 0\n"), "trajectory.c")
+add("scenarios", "fourier_c_negative.yaml", s("  type: smooth_start_envelope\n  amplitude: 1.0\n", FOURIER + "  c: -0.1\n"), "trajectory.c")
+add("scenarios", "fourier_c_overflow.yaml", s("  type: smooth_start_envelope\n  amplitude: 1.0\n", FOURIER + "  c: 1e400\n"), "trajectory.c")
+# initial_state: a mapping or the word held_equilibrium.
+add("scenarios", "initial_state_word_misspelt.yaml", SCEN + "initial_state: held\n", "initial_state")
 add("scenarios", "invalid_utf8.yaml", SCEN.encode().replace(b"bad_scenario", b"bad\xc3\x28scenario"), "-")
 add("scenarios", "empty.yaml", "", "-")
 add("scenarios", "non_scalar_key.yaml", SCEN + "{a: 1}: 2\n", "-")
