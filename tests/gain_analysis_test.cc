@@ -237,7 +237,7 @@ TEST(PsfbPuma560Gravity, StableBothWaysAndTracksAtTheFeedforwardTorque) {
 // quantisation noise that the 1 kHz controller passes on (the continuous
 // runs of docs/arms.md are within 1 %).
 TEST(PsfbArmsGravity, StableBothWaysAndTrackFromTheHeldStartAtTheFeedforwardTorque) {
-  for (const char* path : {"scenarios/psfb_panda_gravity_1khz.yaml"}) {
+  for (const char* path : {"scenarios/psfb_ur5e_gravity_1khz.yaml", "scenarios/psfb_panda_gravity_1khz.yaml"}) {
     SCOPED_TRACE(path);
     const ScenarioGains sg = ReadScenarioGains(path);
     const ClosedLoopPoint rest = RestPoint(*sg.robot, sg.packed, ScenarioRestConfiguration(path));
