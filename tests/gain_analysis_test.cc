@@ -208,16 +208,17 @@ TEST(Linearisation, StiffVariantRestModeToSevenDigitsWithItsCondition) {
 
 // The PUMA's shipped gravity scenario (docs/arms.md): its gains are stable at
 // the held equilibrium of q_d(0) in continuous time and sampled at 1 kHz, and
-// once the start transient has decayed the 1 kHz loop tracks with the torque the
-// trajectory requires (the exact feedforward, computed from the model and
-// independent of the controller).
+// the 1 kHz loop tracks with the torque the trajectory requires (the exact
+// feedforward, computed from the model and independent of the controller).
+// The run starts held (no start transient since this session's fix); the last
+// 5 s are the window docs/arms.md reports.
 TEST(PsfbPuma560Gravity, StableBothWaysAndTracksAtTheFeedforwardTorque) {
   const std::string path = "scenarios/psfb_puma560_gravity_1khz.yaml";
   const ScenarioGains sg = ReadScenarioGains(path);
   const ClosedLoopPoint rest = RestPoint(*sg.robot, sg.packed, ScenarioRestConfiguration(path));
   EXPECT_TRUE(LineariseClosedLoop(*sg.robot, rest).stable());
   EXPECT_TRUE(LineariseSampledData(*sg.robot, rest, 1000, Discretisation::kForwardEuler).stable());
-  const Scenario s = LoadScenario(path);  // 20 s: the slowest mode (-0.44 rad/s) needs 15 s to settle
+  const Scenario s = LoadScenario(path);
   const Tail tail = RunTail(s, 5);
   ASSERT_TRUE(tail.ok) << tail.message;
   for (int i = 0; i < 6; ++i) {
