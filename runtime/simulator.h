@@ -236,7 +236,7 @@ std::vector<std::string> LogColumns(int n, SimulationMode mode, const std::vecto
 // Runs the closed loop of `plant` and `controller` tracking `trajectory` from
 // options.t0 to options.t_final.
 //
-// Continuous mode: CVODE (CV_BDF, Newton iteration, dense SUNLinSol_Dense)
+// Continuous mode: CVODE (CV_BDF, Newton iteration, dense LU by LAPACK, lapack_dense_solver.h)
 // on the joint state (plant, controller); the Jacobian is formed by complex
 // step through the whole closed-loop vector field (exact to rounding).
 //
