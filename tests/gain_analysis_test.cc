@@ -2,6 +2,7 @@
 // paper's Table II gains (scenarios/paper_imi2.yaml).
 #include "verify/gain_analysis.h"
 #include "verify/gain_tuning.h"
+#include "verify/closed_loop.h"
 
 #include <gtest/gtest.h>
 
@@ -73,20 +74,25 @@ TEST(Linearisation, RestPointWithGravityIsAtTheStaticDeflection) {
 
 // Under gravity the held configuration is an equilibrium only once the
 // adaptation has settled (zero initial estimates do not compensate G): the
-// rest point moves the estimates to the truth. On one joint Ẋ = 0 to rounding;
-// on the PUMA a residual remains (docs/arms.md), bounded here so that it
-// cannot grow unnoticed, against the 1e14 of the unsettled point.
+// rest point moves the estimates to the truth. Physics at an equilibrium:
+// the spring holds the link, K_m (q_m − q) = G(q), and the torque is u = G(q).
+// On one joint Ẋ = 0 to rounding. On the PUMA the exact equilibrium's
+// residual in doubles is the rounding of η_m (psfb) or η_L (ofb) times the
+// nonlinear damping gains (docs/arms.md): bounded here an order above what
+// was measured, against the 1e14 of the unsettled point and the 1.7e-3 / 0.27
+// of the earlier Gauss–Newton settling, and required to be an equilibrium to
+// the rounding of the states (Linearisation::at_rounding).
 TEST(Linearisation, RestPointUnderGravityIsAnEquilibrium) {
   struct Case {
     const char* robot;
     const char* kind;
     std::vector<double> q_d0;
-    double bound;  // on the residual, relative to max |G|
+    double bound;  // on the residual and on |u − G|, relative to max |G|
   };
   const Case cases[] = {{"spong1", "psfb", {0.5}, 1e-9},
                         {"spong1", "ofb", {0.5}, 1e-9},
-                        {"puma560", "psfb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 1e-4},
-                        {"puma560", "ofb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 1e-2}};
+                        {"puma560", "psfb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 2e-5},
+                        {"puma560", "ofb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 1e-6}};
   for (const Case& c : cases) {
     SCOPED_TRACE(std::string(c.robot) + " " + c.kind);
     const RobotModel& r = FindRobot(c.robot);
@@ -108,6 +114,15 @@ TEST(Linearisation, RestPointUnderGravityIsAnEquilibrium) {
     const Linearisation lin = LineariseClosedLoop(r, pt);
     // Scale: the accelerations gravity would cause, G/J.
     EXPECT_LT(lin.equilibrium_residual, c.bound * g_max);
+    EXPECT_TRUE(lin.at_rounding()) << lin.residual_in_ulps;
+    const verify::ClosedLoopEval<double> ev = verify::ClosedLoop<double>(r, c.kind)(
+        pt.q, pt.q_dot, pt.q_m, pt.q_m_dot, pt.x, std::vector<double>(pt.jet.begin(), pt.jet.begin() + 5 * r.dof),
+        pt.gains);
+    ASSERT_EQ(ev.status, 0);
+    for (int i = 0; i < r.dof; ++i) {
+      EXPECT_NEAR(r.K_m[i] * (pt.q_m[i] - pt.q[i]), G[i], 1e-12 * g_max) << "joint " << i + 1;
+      EXPECT_NEAR(ev.u[i], G[i], c.bound * g_max) << "joint " << i + 1;
+    }
   }
 }
 

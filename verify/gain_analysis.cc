@@ -79,6 +79,110 @@ Eigen::VectorXd FlowAt(const RobotModel& r, const ClosedLoopPoint& pt, const std
   return Eigen::Map<const Eigen::VectorXd>(f0.data(), static_cast<int>(f0.size()));
 }
 
+// Steady state of the PSFB's filters (43) at rest with r1 = q_m: every row of
+// A0 ε + b = 0, joint by joint (the filters are diagonal, so coupling between
+// the joints does not enter). v0 is set from `u_rest`, the torque held there.
+void SetPsfbFilters(const RobotModel& r, ClosedLoopPoint* pt, const std::vector<double>& u_rest) {
+  const GeneratedControllerInfo& info = r.Controller(pt->kind);
+  const double kf1 = Gain(r, pt->gains, block::k_f1), kf2 = Gain(r, pt->gains, block::k_f2);
+  auto set = [&](const char* block, int i, double v) {
+    pt->x[GeneratedControllerInfo::Find(info.state_blocks, block).offset + i] = v;
+  };
+  for (int i = 0; i < r.dof; ++i) {
+    const double eps21 = kf2 > 0 ? (pt->q_m[i] - pt->q[i]) / kf2 : 0;
+    set(block::eps_01, i, pt->q_m[i]);
+    set(block::eps_02, i, 0);
+    set(block::eps_11, i, 0);
+    set(block::eps_12, i, -pt->q_m[i]);
+    set(block::eps_21, i, eps21);
+    set(block::eps_22, i, kf1 * eps21);
+    set(block::v_01, i, kf2 > 0 ? u_rest[i] / kf2 : 0);
+    set(block::v_02, i, kf2 > 0 ? kf1 * u_rest[i] / kf2 : 0);
+  }
+}
+
+std::vector<double> Intermediate(const RobotModel& r, const ClosedLoopPoint& pt, const char* name) {
+  const GeneratedControllerInfo& info = r.Controller(pt.kind);
+  std::vector<double> all(info.num_intermediates);
+  if (info.f.intermediates(pt.jet.data(), pt.q.data(), pt.q_m.data(), pt.x.data(), pt.gains.data(), all.data()))
+    throw std::runtime_error("rest point: tanh filter out of its domain");
+  const BlockInfo& b = GeneratedControllerInfo::Find(info.intermediate_blocks, name);
+  return std::vector<double>(all.begin() + b.offset, all.begin() + b.offset + b.size());
+}
+
+// Sets the state block `state` (entry i per joint) so that the computed
+// signal `signal` = (something that does not depend on `state`) − state is as
+// close to zero as the arithmetic allows: Newton steps, then a walk of up to
+// ±16 ulps per joint, keeping the smallest |signal| (exactly 0 where the
+// generated expression can produce it).
+void NullSignal(const RobotModel& r, ClosedLoopPoint* pt, const char* state, const char* signal) {
+  const GeneratedControllerInfo& info = r.Controller(pt->kind);
+  const BlockInfo& b = GeneratedControllerInfo::Find(info.state_blocks, state);
+  const int n = b.size();
+  double* x = pt->x.data() + b.offset;
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    const std::vector<double> s = Intermediate(r, *pt, signal);
+    for (int i = 0; i < n; ++i) x[i] += s[i];
+  }
+  const std::vector<double> base(x, x + n);
+  std::vector<double> best(base), best_abs(n, INFINITY);
+  for (int k = -16; k <= 16; ++k) {
+    for (int i = 0; i < n; ++i) {
+      double v = base[i];
+      for (int j = 0; j < std::abs(k); ++j) v = std::nextafter(v, k > 0 ? INFINITY : -INFINITY);
+      x[i] = v;
+    }
+    const std::vector<double> s = Intermediate(r, *pt, signal);
+    for (int i = 0; i < n; ++i)
+      if (std::abs(s[i]) < best_abs[i]) {
+        best_abs[i] = std::abs(s[i]);
+        best[i] = x[i];
+      }
+  }
+  std::copy(best.begin(), best.end(), x);
+}
+
+// With the true estimates the rest point is an equilibrium in exact
+// arithmetic, for coupled joints too: e = y = 0, the filters (43) are per joint,
+// Y_dx Φ_v = K_m⁻¹ G(q), so η_L = q_md − q_m = 0 and η_m = u_m − v02 = 0 (psfb),
+// η_L = q_md − x̂1 = 0 and η_a = x_2d − x̂2 = 0 (ofb), and u = G(q). In floating
+// point those differences come out at the rounding of their operands, and u
+// multiplies them by the nonlinear damping terms (k_n5 Ω3 Ω3ᵀ on η_m, k_n7,
+// k_n8 on η_L and η_a), which reach 1e11..1e18 on the 6-DOF arms; one ulp of a
+// state then moves f by more than the residual (docs/arms.md). So the states
+// are set, in the order the controller computes the signals, to make those
+// differences as small as the arithmetic allows: q_m (psfb) or ϱ = x̂1 (ofb,
+// e = 0) against q_md, the filters from that q_m, then v02 against u_m
+// (v01 = v02/k_f1) or x̂2 against x_2d. The plant's deflection stays
+// q_md − q = Y_dx Φ_v = K_m⁻¹ G(q) to rounding.
+void ZeroErrorSignals(const RobotModel& r, ClosedLoopPoint* pt) {
+  const GeneratedControllerInfo& info = r.Controller(pt->kind);
+  const int n = r.dof;
+  auto state = [&](const char* block, int i) -> double& {
+    return pt->x[GeneratedControllerInfo::Find(info.state_blocks, block).offset + i];
+  };
+  pt->q_m = Intermediate(r, *pt, block::q_md);
+  if (pt->kind == "ofb") {
+    for (int i = 0; i < n; ++i) state(block::rho, i) = pt->q_m[i];
+    NullSignal(r, pt, block::rho, block::eta_L);
+    for (int i = 0; i < n; ++i) pt->q_m[i] = state(block::rho, i);  // the plant where the observer is
+    NullSignal(r, pt, block::x2_hat, block::eta_a);
+    return;
+  }
+  const double kf1 = Gain(r, pt->gains, block::k_f1), kf2 = Gain(r, pt->gains, block::k_f2);
+  if (!(kf1 > 0 && kf2 > 0)) return;  // no filter steady state to hold a torque
+  // η_L = q_md − q_m through q_m, with the filters following q_m.
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    const std::vector<double> eta_L = Intermediate(r, *pt, block::eta_L);
+    for (int i = 0; i < n; ++i) pt->q_m[i] += eta_L[i];
+  }
+  std::vector<double> u_rest(n);
+  for (int i = 0; i < n; ++i) u_rest[i] = r.K_m[i] * (pt->q_m[i] - pt->q[i]);
+  SetPsfbFilters(r, pt, u_rest);
+  NullSignal(r, pt, block::v_02, block::eta_m);
+  for (int i = 0; i < n; ++i) state(block::v_01, i) = state(block::v_02, i) / kf1;
+}
+
 // Moves a rest point built from the formulas above onto an equilibrium when it
 // is not one. Under gravity the scenario's initial estimates do not give
 // u = G(q) (with zero estimates nothing compensates it), so the point would
@@ -86,26 +190,23 @@ Eigen::VectorXd FlowAt(const RobotModel& r, const ClosedLoopPoint& pt, const std
 // The estimates are then set to the true values, the steady state of an
 // adaptation that has converged (Φ̂_v = Φ̂_v(0) + Γ w at rest, so
 // w = Γ⁻¹(Φ_v − Φ̂_v(0)) where Γ > 0; an estimate with zero gain cannot move
-// and keeps its initial value), and Gauss–Newton steps on the other controller
-// states remove the rounding that the controller's high gains amplify. A point
-// that already is an equilibrium (no gravity at q_d0, or estimates that
-// balance it) is left as it is. Exact on one joint; on the 6- and 7-DOF arms a
-// residual of 1e-3..1e-1 rad/s² remains (docs/arms.md), reported as
-// Linearisation::equilibrium_residual.
+// and keeps its initial value), and the error signals are zeroed as far as
+// the arithmetic allows (ZeroErrorSignals). A point that already is an
+// equilibrium (no gravity at q_d0, or estimates that balance it) is left as it
+// is. (Gauss–Newton steps on the controller states, used before, lowered
+// ‖Ẋ‖ on the PUMA's PSFB only by moving states that are exactly 0 at the
+// equilibrium, which made the point 1e16 ulps away from one.)
 void SettleRestPoint(const RobotModel& r, ClosedLoopPoint* pt) {
   const GeneratedControllerInfo& info = r.Controller(pt->kind);
-  const int n = r.dof;
   Eigen::MatrixXd unused;
   if (FlowAt(r, *pt, {}, &unused).lpNorm<Eigen::Infinity>() == 0) return;
   const PsfbTruth truth = TruePsfbParameters(r);
-  std::vector<bool> adaptive(info.num_states, false);
   const auto settle = [&](const char* state, const char* gain, const char* initial, const std::vector<double>& value,
                           bool through_gain) {
     const BlockInfo& b = GeneratedControllerInfo::Find(info.state_blocks, state);
     const BlockInfo& g = GeneratedControllerInfo::Find(info.gain_blocks, gain);
     const BlockInfo& x0 = GeneratedControllerInfo::Find(info.gain_blocks, initial);
     for (int k = 0; k < b.size(); ++k) {
-      adaptive[b.offset + k] = true;
       const double gamma = pt->gains[g.offset + k];
       if (!(gamma > 0)) continue;
       pt->x[b.offset + k] = through_gain ? (value[k] - pt->gains[x0.offset + k]) / gamma : value[k];
@@ -116,24 +217,13 @@ void SettleRestPoint(const RobotModel& r, ClosedLoopPoint* pt) {
     settle(block::theta_L_hat, block::Gamma_L, block::theta_L_hat0, truth.theta_L, false);
     settle(block::theta_f_hat, block::Gamma_f, block::theta_f_hat0, truth.theta_f, false);
   }
-  std::vector<int> cols;
-  for (int k = 0; k < info.num_states; ++k)
-    if (!adaptive[k]) cols.push_back(4 * n + k);
-  double last = INFINITY;
-  for (int iteration = 0; iteration < 6; ++iteration) {
-    Eigen::MatrixXd J;
-    const Eigen::VectorXd f = FlowAt(r, *pt, cols, &J);
-    const double size = f.lpNorm<Eigen::Infinity>();
-    if (size == 0 || !(size < last)) return;
-    last = size;
-    const Eigen::VectorXd step = J.completeOrthogonalDecomposition().solve(-f);
-    const ClosedLoopPoint before = *pt;
-    for (size_t j = 0; j < cols.size(); ++j) pt->x[cols[j] - 4 * n] += step(static_cast<int>(j));
-    if (!(FlowAt(r, *pt, {}, &unused).lpNorm<Eigen::Infinity>() < size)) {
-      *pt = before;  // rounding level reached
-      return;
-    }
-  }
+  // Only with estimates that hold the deflection: where they cannot reach the
+  // truth (zero adaptation gain) q_md is not q + K_m⁻¹ G, there is no
+  // equilibrium with e = 0, and the plant keeps its deflection.
+  const std::vector<double> q_md = Intermediate(r, *pt, block::q_md);
+  for (int i = 0; i < r.dof; ++i)
+    if (!(std::abs(q_md[i] - pt->q_m[i]) <= 1e-12 * std::max(1.0, std::abs(pt->q_m[i])))) return;
+  ZeroErrorSignals(r, pt);
 }
 
 }  // namespace
@@ -189,18 +279,7 @@ ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains,
     return pt;
   }
   // Steady state of the filters (43) with r1 = q_m and u = G(q).
-  const double kf1 = Gain(r, gains, block::k_f1), kf2 = Gain(r, gains, block::k_f2);
-  for (int i = 0; i < n; ++i) {
-    const double eps21 = kf2 > 0 ? (pt.q_m[i] - pt.q[i]) / kf2 : 0;
-    set(block::eps_01, i, pt.q_m[i]);
-    set(block::eps_02, i, 0);
-    set(block::eps_11, i, 0);
-    set(block::eps_12, i, -pt.q_m[i]);
-    set(block::eps_21, i, eps21);
-    set(block::eps_22, i, kf1 * eps21);
-    set(block::v_01, i, kf2 > 0 ? G[i] / kf2 : 0);
-    set(block::v_02, i, kf2 > 0 ? kf1 * G[i] / kf2 : 0);
-  }
+  SetPsfbFilters(r, &pt, G);
   SettleRestPoint(r, &pt);
   return pt;
 }
@@ -214,6 +293,15 @@ Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at
   Linearisation lin;
   lin.size = N;
   lin.equilibrium_residual = f0.lpNorm<Eigen::Infinity>();
+  std::vector<double> ulp;
+  for (const auto* v : {&at.q, &at.q_dot, &at.q_m, &at.q_m_dot, &at.x})
+    for (double x : *v) ulp.push_back(std::nextafter(std::abs(x), INFINITY) - std::abs(x));
+  for (int i = 0; i < N; ++i) {
+    if (f0(i) == 0) continue;
+    double grain = 0;
+    for (int j = 0; j < N; ++j) grain += std::abs(A(i, j)) * ulp[j];
+    lin.residual_in_ulps = std::max(lin.residual_in_ulps, grain > 0 ? std::abs(f0(i)) / grain : INFINITY);
+  }
   std::vector<Eigenvalue> ev = BalancedEigenvalues(A);
   std::sort(ev.begin(), ev.end(), [](const Eigenvalue& a, const Eigenvalue& b) {
     return a.value.real() != b.value.real() ? a.value.real() > b.value.real() : a.value.imag() > b.value.imag();
@@ -361,9 +449,17 @@ std::string FormatGainReport(const RobotModel& r, const GainCondition* condition
     s += "\nSufficient condition (97) of the output-feedback controller needs zeta_1 of (26): see rlfj verify "
          "lyapunov.\n";
   }
+  const std::string verdict =
+      lin.equilibrium_residual == 0 ? " (an equilibrium)"
+      : lin.at_rounding()
+          ? fmt::format(" (an equilibrium to rounding: {:.2g} times what one ulp of every state changes in f, "
+                        "which the gains amplify)",
+                        lin.residual_in_ulps)
+          : fmt::format(" (NOT an equilibrium: {:.3g} times what one ulp of every state changes in f; modes describe "
+                        "the local vector field only)",
+                        lin.residual_in_ulps);
   s += fmt::format("\nLinearised closed loop ({} states, Jacobian by complex step) at rest; |f(X0)| = {:.3g}{}\n",
-                   lin.size, lin.equilibrium_residual,
-                   lin.equilibrium_residual > 1e-9 ? " (NOT an equilibrium: modes describe the local vector field only)" : " (an equilibrium)");
+                   lin.size, lin.equilibrium_residual, verdict);
   int unstable = 0, poorly = 0;
   for (const auto& l : lin.eigenvalues) {
     if (std::abs(l) < 1e-9) continue;  // neutral adaptation states

@@ -54,6 +54,13 @@ struct Linearisation {
   std::vector<std::complex<double>> eigenvalues;
   std::vector<double> condition, error_bound;  // per eigenvalue, same order (Eigenvalue)
   double equilibrium_residual = 0;  // ‖Ẋ‖∞ at the point (0 at an equilibrium)
+  // max_i |Ẋ_i| / Σ_j |∂Ẋ_i/∂X_j| ulp(X_j): the residual against what moving
+  // every state by one ulp changes in the vector field (to first order). Up to
+  // 16: the point is an equilibrium to the rounding of its states, which high
+  // gains amplify (docs/arms.md, "Gravity: the held equilibrium"); far above:
+  // it is not an equilibrium.
+  double residual_in_ulps = 0;
+  bool at_rounding() const { return residual_in_ulps <= 16; }
   int size = 0;
   int neutral = 0;                  // eigenvalues with |λ| < 1e-9
   std::complex<double> rightmost;   // the non-neutral eigenvalue with the largest real part
