@@ -87,6 +87,12 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
         t.sampled.spectral_radius_error,
         t.sampled.verdict_uncertain ? " (UNCERTAIN: 1 is within the bound)" : "", t.continuous.rightmost.real(), t.continuous.rightmost.imag(), t.continuous.fastest);
     for (const auto& c : t.changes) header += "#   " + c + "\n";
+    header += fmt::format(
+        "# Rest point of the result: |f(X0)| = {:.3g}, {:.2g} times what one ulp of every state changes in f: {}\n",
+        t.continuous.equilibrium_residual, t.continuous.residual_in_ulps,
+        t.continuous.equilibrium_residual == 0 ? "an equilibrium"
+        : t.continuous.at_rounding()           ? "an equilibrium to rounding (the gains amplify it)"
+                                               : "NOT an equilibrium (the modes describe the local vector field only)");
     WriteOutputFile(o->out, header + tuned);
     std::cout << header;
     return t.radius < 1 ? 0 : 1;

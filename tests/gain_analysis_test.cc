@@ -78,10 +78,10 @@ TEST(Linearisation, RestPointWithGravityIsAtTheStaticDeflection) {
 // the spring holds the link, K_m (q_m − q) = G(q), and the torque is u = G(q).
 // On one joint Ẋ = 0 to rounding. On the PUMA the exact equilibrium's
 // residual in doubles is the rounding of η_m (psfb) or η_L (ofb) times the
-// nonlinear damping gains (docs/arms.md): bounded here an order above what
-// was measured, against the 1e14 of the unsettled point and the 1.7e-3 / 0.27
-// of the earlier Gauss–Newton settling, and required to be an equilibrium to
-// the rounding of the states (Linearisation::at_rounding).
+// nonlinear damping gains (docs/arms.md): bounded here 2-4x above what was
+// measured on the three arms, against the 1e14 of the unsettled PUMA point
+// and the 1.7e-3 / 0.27 of the earlier Gauss–Newton settling, and required to
+// be an equilibrium to the rounding of the states (Linearisation::at_rounding).
 TEST(Linearisation, RestPointUnderGravityIsAnEquilibrium) {
   struct Case {
     const char* robot;
@@ -92,7 +92,11 @@ TEST(Linearisation, RestPointUnderGravityIsAnEquilibrium) {
   const Case cases[] = {{"spong1", "psfb", {0.5}, 1e-9},
                         {"spong1", "ofb", {0.5}, 1e-9},
                         {"puma560", "psfb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 2e-5},
-                        {"puma560", "ofb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 1e-6}};
+                        {"puma560", "ofb", {0.1, -0.6, 0.9, 0.2, 0.6, 0.1}, 1e-6},
+                        {"ur5e", "psfb", {0, -1.2, 1.3, -1.6, -1.57, 0}, 1e-4},
+                        {"ur5e", "ofb", {0, -1.2, 1.3, -1.6, -1.57, 0}, 2e-6},
+                        {"panda", "psfb", {0, -0.5, 0, -2.0, 0, 1.6, 0.8}, 1e-5},
+                        {"panda", "ofb", {0, -0.5, 0, -2.0, 0, 1.6, 0.8}, 1e-6}};
   for (const Case& c : cases) {
     SCOPED_TRACE(std::string(c.robot) + " " + c.kind);
     const RobotModel& r = FindRobot(c.robot);
@@ -123,6 +127,13 @@ TEST(Linearisation, RestPointUnderGravityIsAnEquilibrium) {
       EXPECT_NEAR(r.K_m[i] * (pt.q_m[i] - pt.q[i]), G[i], 1e-12 * g_max) << "joint " << i + 1;
       EXPECT_NEAR(ev.u[i], G[i], c.bound * g_max) << "joint " << i + 1;
     }
+    // The verdict can fail: v01 (psfb) or x̂2 (ofb) off its steady state by
+    // 1e-6 (relative) is not an equilibrium to rounding (36..1.6e8 "ulps").
+    ClosedLoopPoint off = pt;
+    const GeneratedControllerInfo& info = r.Controller(c.kind);
+    const BlockInfo& b = GeneratedControllerInfo::Find(info.state_blocks, std::string(c.kind) == "psfb" ? "v_01" : "x2_hat");
+    for (int i = 0; i < r.dof; ++i) off.x[b.offset + i] += 1e-6 * (1 + std::abs(off.x[b.offset + i]));
+    EXPECT_FALSE(LineariseClosedLoop(r, off).at_rounding());
   }
 }
 

@@ -195,7 +195,7 @@ void ZeroErrorSignals(const RobotModel& r, ClosedLoopPoint* pt) {
 // equilibrium (no gravity at q_d0, or estimates that balance it) is left as it
 // is. (Gauss–Newton steps on the controller states, used before, lowered
 // ‖Ẋ‖ on the PUMA's PSFB only by moving states that are exactly 0 at the
-// equilibrium, which made the point 1e16 ulps away from one.)
+// equilibrium.)
 void SettleRestPoint(const RobotModel& r, ClosedLoopPoint* pt) {
   const GeneratedControllerInfo& info = r.Controller(pt->kind);
   Eigen::MatrixXd unused;
@@ -293,13 +293,33 @@ Linearisation LineariseClosedLoop(const RobotModel& r, const ClosedLoopPoint& at
   Linearisation lin;
   lin.size = N;
   lin.equilibrium_residual = f0.lpNorm<Eigen::Infinity>();
+  // One ulp of the largest entry of each state's block (q, q̇, q_m, q̇_m and
+  // each controller block): the rounding a state carries when it was computed
+  // from its block's neighbours (an entry that is 0 only by cancellation is not
+  // exact to its own ulp).
   std::vector<double> ulp;
-  for (const auto* v : {&at.q, &at.q_dot, &at.q_m, &at.q_m_dot, &at.x})
-    for (double x : *v) ulp.push_back(std::nextafter(std::abs(x), INFINITY) - std::abs(x));
+  const auto add_block = [&](std::vector<double>::const_iterator from, int size) {
+    double m = 0;
+    for (int k = 0; k < size; ++k) m = std::max(m, std::abs(from[k]));
+    ulp.insert(ulp.end(), size, std::nextafter(m, INFINITY) - m);
+  };
+  for (const auto* v : {&at.q, &at.q_dot, &at.q_m, &at.q_m_dot}) add_block(v->begin(), static_cast<int>(v->size()));
+  for (const BlockInfo& b : r.Controller(at.kind).state_blocks) add_block(at.x.begin() + b.offset, b.size());
+  // A state whose own row fixes it (A_jj ≠ 0) is known at the equilibrium only
+  // to what the rounding of the others moves it by in that row, as when x̂2 is
+  // set to the computed x_2d (ZeroErrorSignals).
+  std::vector<double> own(ulp);
+  for (int j = 0; j < N; ++j) {
+    if (A(j, j) == 0) continue;
+    double moved = 0;
+    for (int k = 0; k < N; ++k)
+      if (k != j) moved += std::abs(A(j, k)) * ulp[k];
+    own[j] = std::max(ulp[j], moved / std::abs(A(j, j)));
+  }
   for (int i = 0; i < N; ++i) {
     if (f0(i) == 0) continue;
     double grain = 0;
-    for (int j = 0; j < N; ++j) grain += std::abs(A(i, j)) * ulp[j];
+    for (int j = 0; j < N; ++j) grain += std::abs(A(i, j)) * (j == i ? ulp[j] : own[j]);
     lin.residual_in_ulps = std::max(lin.residual_in_ulps, grain > 0 ? std::abs(f0(i)) / grain : INFINITY);
   }
   std::vector<Eigenvalue> ev = BalancedEigenvalues(A);

@@ -54,8 +54,9 @@ struct Linearisation {
   std::vector<std::complex<double>> eigenvalues;
   std::vector<double> condition, error_bound;  // per eigenvalue, same order (Eigenvalue)
   double equilibrium_residual = 0;  // ‖Ẋ‖∞ at the point (0 at an equilibrium)
-  // max_i |Ẋ_i| / Σ_j |∂Ẋ_i/∂X_j| ulp(X_j): the residual against what moving
-  // every state by one ulp changes in the vector field (to first order). Up to
+  // max_i |Ẋ_i| / Σ_j |∂Ẋ_i/∂X_j| ulp_j, ulp_j one ulp of the largest entry of
+  // X_j's block: the residual against what moving every state by one such ulp
+  // changes in the vector field (to first order). Up to
   // 16: the point is an equilibrium to the rounding of its states, which high
   // gains amplify (docs/arms.md, "Gravity: the held equilibrium"); far above:
   // it is not an equilibrium.

@@ -66,10 +66,14 @@ class CompassSearch {
     return z;
   }
 
-  // Six significant digits, as written to a scenario; the search resolves ×1.01.
-  static PsfbGainMap Rounded(PsfbGainMap g) {
-    for (auto& [name, values] : g)
-      for (double& v : values) v = std::stod(fmt::format("{:.6g}", v));
+  // The tuned blocks to six significant digits, as written to a scenario; the
+  // search resolves ×1.01. The others keep their values: an initial estimate
+  // `nominal` rounded would no longer be the truth, and under gravity with
+  // Γ = 0 the rest point would then not be an equilibrium.
+  PsfbGainMap Rounded(PsfbGainMap g) const {
+    for (const std::string& b : o_.blocks)
+      if (auto it = g.find(b); it != g.end())
+        for (double& v : it->second) v = std::stod(fmt::format("{:.6g}", v));
     return g;
   }
 
@@ -141,7 +145,7 @@ TuningResult TuneGains(const RobotModel& robot, const PsfbGainMap& start, const 
   const std::vector<double> z = search.Run(
       radius, [&](double best) { return o.target_radius > 0 && best < o.target_radius; }, &r.evaluations,
       &r.start_radius);
-  r.gains = CompassSearch::Rounded(search.Gains(z));
+  r.gains = search.Rounded(search.Gains(z));
   const ClosedLoopPoint rest = RestPoint(robot, PackGains(robot, o.kind, r.gains), q_d0, o.kind);
   r.radius = RestObjective(robot, rest, o, &r.sampled, &r.continuous);
   if (!o.continuous_too) r.continuous = LineariseClosedLoop(robot, rest);  // reported either way
@@ -169,7 +173,7 @@ AlongResult TuneGainsAlong(const std::string& path, const PsfbGainMap& start, do
   const CompassSearch search(start, o);
   AlongResult r;
   const std::vector<double> z = search.Run(score, [](double) { return false; }, &r.evaluations, &r.start_score);
-  r.gains = CompassSearch::Rounded(search.Gains(z));
+  r.gains = search.Rounded(search.Gains(z));
   r.score = score(r.gains);
   r.survived = r.score < 1000;
   r.changes = search.Changes(z, r.gains);
