@@ -17,6 +17,7 @@
 #include "core/yaml_field.h"
 #include "core/yaml_load.h"
 #include "runtime/feedforward.h"
+#include "runtime/held_equilibrium.h"
 
 namespace rlfj {
 namespace {
@@ -88,12 +89,9 @@ void CheckFirstEvaluation(const YamlField& root, const Scenario& s) {
   if (!AllFinite(ff.q_md) || !AllFinite(ff.qdot_md))
     trajectory.Fail(fmt::format("the motor motion q_md this trajectory needs is not finite at t0 = {:g} s", t0));
   const InitialState& init = s.initial;
-  std::vector<double> held_q_m(n);
-  if (init.held_equilibrium) {
-    std::vector<double> G(n);
-    s.robot->f.gravity(jet[0].data(), s.plant.theta.data(), G.data());
-    for (size_t i = 0; i < n; ++i) held_q_m[i] = jet[0][i] + G[i] / s.plant.K_m[i];
-  }
+  const std::vector<double> held_q_m =
+      init.held_equilibrium ? HeldMotorPosition(*s.robot, s.plant.theta, s.plant.K_m, jet[0].data())
+                            : std::vector<double>();
   const std::vector<double>& q = init.q.empty() ? jet[0] : init.q;
   const std::vector<double>& q_m = init.held_equilibrium ? held_q_m : init.q_m.empty() ? ff.q_md : init.q_m;
   std::vector<double> x(static_cast<size_t>(s.controller->num_states())), u(n), x_dot(x.size());

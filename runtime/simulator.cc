@@ -23,6 +23,7 @@
 #include "core/complex_step.h"
 #include "runtime/explicit_runge_kutta.h"
 #include "runtime/feedforward.h"
+#include "runtime/held_equilibrium.h"
 #include "runtime/lapack_dense_solver.h"
 
 namespace rlfj {
@@ -551,12 +552,11 @@ std::vector<double> InitialPlantState(const Plant& plant, const TrajectoryJet<do
     if (!init.q.empty() || !init.qdot.empty() || !init.q_m.empty() || !init.q_mdot.empty())
       throw std::invalid_argument("simulate: a held-equilibrium start takes no initial q, qdot, q_m or q_mdot");
     if (jet0[0].size() != n) throw std::invalid_argument(fmt::format("simulate: initial q needs {} entries", n));
-    std::vector<double> G(n), x(4 * n, 0.0);
-    plant.robot().f.gravity(jet0[0].data(), plant.parameters().theta.data(), G.data());
-    for (size_t i = 0; i < n; ++i) {
-      x[i] = jet0[0][i];
-      x[2 * n + i] = jet0[0][i] + G[i] / plant.parameters().K_m[i];
-    }
+    const PlantParameters& p = plant.parameters();
+    const std::vector<double> q_m = HeldMotorPosition(plant.robot(), p.theta, p.K_m, jet0[0].data());
+    std::vector<double> x(4 * n, 0.0);
+    std::copy(jet0[0].begin(), jet0[0].end(), x.begin());
+    std::copy(q_m.begin(), q_m.end(), x.begin() + 2 * n);
     return x;
   }
   MotorFeedforward<double> ff;
