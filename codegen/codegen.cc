@@ -65,10 +65,9 @@ class Renderer {
  public:
   explicit Renderer(CodegenResult& r) : r_(r) {}
 
-  void Emit(std::ostringstream& h, Json& meta_functions, const Dag& dag, const EmitFunction& f,
-            bool common_factors = true) {
+  void Emit(std::ostringstream& h, Json& meta_functions, const Dag& dag, const EmitFunction& f) {
     EmitStats st;
-    h << EmitCpp(dag, f, &st, common_factors) << "\n";
+    h << EmitCpp(dag, f, &st) << "\n";
     size_t outputs = 0;
     for (const auto& o : f.outputs) outputs += o.values.size();
     r_.functions.push_back({f.name, outputs, st.temporaries, st.flops});
@@ -251,10 +250,7 @@ std::string RenderController(const PlantDescription& d, const ControllerDerivati
        "bool InOpenUnitInterval(const Jet& v) { return InOpenUnitInterval(v.a); }  // ceres::Jet\n"
        "}  // namespace detail\n\n";
   Json functions = Json::array();
-  // Controllers in the plain form: with common factors taken out, imi2's PSFB
-  // fails tests/accuracy_test's stiff step-point comparison, for a reason not
-  // yet understood (docs/performance.md, issue 14 second pass).
-  for (const auto& f : fns) out.Emit(h, functions, dag, f, /*common_factors=*/false);
+  for (const auto& f : fns) out.Emit(h, functions, dag, f);
   h << "}  // namespace " << ns << "\n";
   meta[kind.name] = {{"states", states}, {"gains", gains}, {"intermediates", inters}, {"functions", functions}};
   return h.str();

@@ -547,16 +547,12 @@ std::string EmitCppWith(const Dag& dag, const EmitFunction& f, bool factor_commo
 
 }  // namespace
 
-std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats_out, bool common_factors) {
+std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats_out) {
   // Taking common factors out of sums saves a product per term but can split
   // a product that other sums share; both canonical forms are emitted and
   // the one with fewer flops is kept (the plain one on a tie).
   EmitStats plain, all;
   std::string a = EmitCppWith(dag, f, false, &plain);
-  if (!common_factors) {
-    if (stats_out) *stats_out = plain;
-    return a;
-  }
   std::string b = EmitCppWith(dag, f, true, &all);
   const bool take_b = all.flops < plain.flops;
   if (stats_out) *stats_out = take_b ? all : plain;

@@ -44,9 +44,8 @@ struct EmitStats {
 // therefore a function of the mathematics only, identical on every run. Two
 // canonical forms are emitted, with and without factors common to every term
 // of a sum taken out (a·x + a·y = a·(x + y)), and the one with fewer flops is
-// returned (the plain one on a tie); with common_factors false only the plain
-// form is emitted.
-std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats, bool common_factors = true);
+// returned (the plain one on a tie).
+std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats);
 
 // Formats a double so that it reads back exactly and always looks like a
 // floating-point literal ("2.0", "0.10000000000000001").

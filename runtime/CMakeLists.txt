@@ -11,7 +11,20 @@ file(GLOB RLFJ_GENERATED_CONTROLLERS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/gener
      ${RLFJ_SOURCE_ROOT}/generated/*/ofb.hpp)
 set(RLFJ_ROBOT_NAMES "")
 set(RLFJ_ROBOT_SOURCES "")
-set(RLFJ_ROBOT_COMPLEX_SOURCES "")
+set(RLFJ_ROBOT_O1_SOURCES "")
+set(RLFJ_ROBOT_O0_SOURCES "")
+# Optimisation levels of the generated units (applied below): the real-time
+# path (double model and derivative) at -O2; what serves complex-step
+# derivatives, verification and logging at less. The 6- and 7-DOF arms'
+# headers are the ones over this size.
+set(RLFJ_LARGE_HEADER_BYTES 131072)
+function(rlfj_complex_unit src header_bytes)
+  if(header_bytes GREATER RLFJ_LARGE_HEADER_BYTES)
+    set(RLFJ_ROBOT_O0_SOURCES ${RLFJ_ROBOT_O0_SOURCES} ${src} PARENT_SCOPE)
+  else()
+    set(RLFJ_ROBOT_O1_SOURCES ${RLFJ_ROBOT_O1_SOURCES} ${src} PARENT_SCOPE)
+  endif()
+endfunction()
 set(RLFJ_REGISTRY_DIR ${CMAKE_CURRENT_BINARY_DIR}/registry)
 set(RLFJ_SCALAR_d "double")
 set(RLFJ_SCALAR_c "std::complex<double>")
@@ -22,6 +35,7 @@ foreach(header ${RLFJ_GENERATED_MODELS})
   set(includes "#include \"generated/${robot}/model.hpp\"\n")
   set(decls "")
   set(assign "  m.f = ${robot}_model_d();\n  m.c = ${robot}_model_c();\n")
+  file(SIZE ${header} model_bytes)
   foreach(s d c)
     set(src ${RLFJ_REGISTRY_DIR}/robot_${robot}_model_${s}.cc)
     file(CONFIGURE OUTPUT ${src} CONTENT
@@ -36,7 +50,7 @@ ModelFunctions<${RLFJ_SCALAR_${s}}> ${robot}_model_${s}() {
 ")
     list(APPEND RLFJ_ROBOT_SOURCES ${src})
     if(s STREQUAL "c")
-      list(APPEND RLFJ_ROBOT_COMPLEX_SOURCES ${src})
+      rlfj_complex_unit(${src} ${model_bytes})
     endif()
     string(APPEND decls "ModelFunctions<${RLFJ_SCALAR_${s}}> ${robot}_model_${s}();\n")
   endforeach()
@@ -44,6 +58,7 @@ ModelFunctions<${RLFJ_SCALAR_${s}}> ${robot}_model_${s}() {
     if(NOT EXISTS ${dir}/${kind}.hpp)
       continue()
     endif()
+    file(SIZE ${dir}/${kind}.hpp controller_bytes)
     string(APPEND includes "#include \"generated/${robot}/${kind}.hpp\"\n")
     string(APPEND assign "  m.${kind} = RLFJ_CONTROLLER_INFO_DATA(${robot}, ${kind});\n")
     foreach(s d c)
@@ -59,7 +74,9 @@ ${type} ${fn}() { return &::rlfj::generated::${robot}::${kind}::${f}<${RLFJ_SCAL
 ")
         list(APPEND RLFJ_ROBOT_SOURCES ${src})
         if(s STREQUAL "c")
-          list(APPEND RLFJ_ROBOT_COMPLEX_SOURCES ${src})
+          rlfj_complex_unit(${src} ${controller_bytes})
+        elseif(f STREQUAL "intermediates" AND controller_bytes GREATER RLFJ_LARGE_HEADER_BYTES)
+          list(APPEND RLFJ_ROBOT_O1_SOURCES ${src})
         endif()
         string(APPEND decls "${type} ${fn}();\n")
         if(s STREQUAL "d")
@@ -106,9 +123,12 @@ ${calls}  return v;
 set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O2;-g0")
 # The std::complex<double> instantiations serve complex-step derivatives
 # (Jacobians, verification), not the real-time path: -O1 compiles a 7-DOF
-# controller function in half the time of -O2 (docs/performance.md), and
-# without -ffast-math the results are the same IEEE operations either way.
-set_source_files_properties(${RLFJ_ROBOT_COMPLEX_SOURCES} PROPERTIES COMPILE_OPTIONS "-O1;-g0")
+# controller function in half the time of -O2, and without -ffast-math the
+# results are the same IEEE operations at every level. For the arms' large
+# headers -O0 (7-9x less compile CPU than -O1, docs/performance.md), and
+# their double intermediates (logging, verification) at -O1.
+set_source_files_properties(${RLFJ_ROBOT_O1_SOURCES} PROPERTIES COMPILE_OPTIONS "-O1;-g0")
+set_source_files_properties(${RLFJ_ROBOT_O0_SOURCES} PROPERTIES COMPILE_OPTIONS "-O0;-g0")
 if(RLFJ_SANITIZE)
   # Instrumenting puma560's 8000 lines of straight-line arithmetic takes GCC
   # over half an hour; the generated code only reads and writes the caller's

@@ -236,20 +236,29 @@ TEST(Linearisation, StiffVariantRestModeToSevenDigitsWithItsCondition) {
 // the held equilibrium of q_d(0) in continuous time and sampled at 1 kHz, and
 // the 1 kHz loop tracks with the torque the trajectory requires (the exact
 // feedforward, computed from the model and independent of the controller).
-// The run starts held (no start transient since this session's fix); the last
-// 5 s are the window docs/arms.md reports.
+// The run starts held (no start transient); the last 5 s are the window
+// docs/arms.md reports. With exact encoders the torque is the feedforward's;
+// the shipped 2^19-count link encoder adds quantisation noise through the
+// gains, which shows in the maximum of |u| (link 3: +0.45 to +0.49 N m over
+// 3.49, and which side of that range depends on the controller's rounding,
+// so it is bounded, not pinned).
 TEST(PsfbPuma560Gravity, StableBothWaysAndTracksAtTheFeedforwardTorque) {
   const std::string path = "scenarios/psfb_puma560_gravity_1khz.yaml";
   const ScenarioGains sg = ReadScenarioGains(path);
   const ClosedLoopPoint rest = RestPoint(*sg.robot, sg.packed, ScenarioRestConfiguration(path));
   EXPECT_TRUE(LineariseClosedLoop(*sg.robot, rest).stable());
   EXPECT_TRUE(LineariseSampledData(*sg.robot, rest, 1000, Discretisation::kForwardEuler).stable());
-  const Scenario s = LoadScenario(path);
+  Scenario s = LoadScenario(path);
   const Tail tail = RunTail(s, 5);
   ASSERT_TRUE(tail.ok) << tail.message;
+  s.options.measurement.link_counts_per_rev = 0;
+  const Tail exact = RunTail(s, 5);
+  ASSERT_TRUE(exact.ok) << exact.message;
   for (int i = 0; i < 6; ++i) {
     EXPECT_LT(tail.e[i], 0.02) << "link " << i + 1;  // deg
-    EXPECT_NEAR(tail.u[i], tail.u_ff[i], 0.1 * tail.u_ff[i] + 0.1) << "link " << i + 1;
+    EXPECT_NEAR(tail.u[i], tail.u_ff[i], 0.2 * tail.u_ff[i] + 0.1) << "link " << i + 1;
+    EXPECT_LT(exact.e[i], 0.02) << "link " << i + 1;
+    EXPECT_NEAR(exact.u[i], exact.u_ff[i], 0.01 * exact.u_ff[i] + 1e-3) << "link " << i + 1;
   }
 }
 
