@@ -38,3 +38,11 @@ add_library(rlfj_cli_sweep sweep_command.cc)
 target_include_directories(rlfj_cli_sweep PUBLIC ${RLFJ_SOURCE_ROOT})
 target_link_libraries(rlfj_cli_sweep PUBLIC rlfj_sweep PRIVATE fmt::fmt)
 target_link_libraries(rlfj PRIVATE rlfj_cli_sweep)
+
+# The CLI only parses and prints; the work is in the libraries. Its units
+# instantiate CLI11's header-only code, which at -O3 is most of their compile
+# CPU (verify_command.cc: 24.1 s at -O3, 14.1 s at -O1).
+foreach(t rlfj_cli_codegen rlfj-codegen rlfj_cli rlfj_cli_modules rlfj rlfj_cli_simulate rlfj_cli_identify
+          rlfj_cli_export rlfj_cli_sweep)
+  target_compile_options(${t} PRIVATE -O1)
+endforeach()
