@@ -12,7 +12,7 @@ file(GLOB RLFJ_GENERATED_CONTROLLERS CONFIGURE_DEPENDS ${RLFJ_SOURCE_ROOT}/gener
 set(RLFJ_ROBOT_NAMES "")
 set(RLFJ_ROBOT_SOURCES "")
 set(RLFJ_ROBOT_O1_SOURCES "")
-set(RLFJ_ROBOT_LARGE_COMPLEX_SOURCES "")
+set(RLFJ_ROBOT_LARGE_OFFLINE_SOURCES "")
 # Optimisation levels of the generated units (applied below): the real-time
 # path (double model and derivative) at -O2; what serves complex-step
 # derivatives, verification and logging at less. The 6- and 7-DOF arms'
@@ -20,7 +20,7 @@ set(RLFJ_ROBOT_LARGE_COMPLEX_SOURCES "")
 set(RLFJ_LARGE_HEADER_BYTES 131072)
 function(rlfj_complex_unit src header_bytes)
   if(header_bytes GREATER RLFJ_LARGE_HEADER_BYTES)
-    set(RLFJ_ROBOT_LARGE_COMPLEX_SOURCES ${RLFJ_ROBOT_LARGE_COMPLEX_SOURCES} ${src} PARENT_SCOPE)
+    set(RLFJ_ROBOT_LARGE_OFFLINE_SOURCES ${RLFJ_ROBOT_LARGE_OFFLINE_SOURCES} ${src} PARENT_SCOPE)
   else()
     set(RLFJ_ROBOT_O1_SOURCES ${RLFJ_ROBOT_O1_SOURCES} ${src} PARENT_SCOPE)
   endif()
@@ -76,7 +76,7 @@ ${type} ${fn}() { return &::rlfj::generated::${robot}::${kind}::${f}<${RLFJ_SCAL
         if(s STREQUAL "c")
           rlfj_complex_unit(${src} ${controller_bytes})
         elseif(f STREQUAL "intermediates" AND controller_bytes GREATER RLFJ_LARGE_HEADER_BYTES)
-          list(APPEND RLFJ_ROBOT_O1_SOURCES ${src})
+          list(APPEND RLFJ_ROBOT_LARGE_OFFLINE_SOURCES ${src})
         endif()
         string(APPEND decls "${type} ${fn}();\n")
         if(s STREQUAL "d")
@@ -125,14 +125,14 @@ set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O
 # (Jacobians, verification), not the real-time path: -O1 compiles a 7-DOF
 # controller function in half the time of -O2, and without -ffast-math the
 # results are the same IEEE operations at every level. For the arms' large
-# headers -O0 (7-9x less compile CPU than -O1, docs/arms.md), and
-# their double intermediates (logging, verification) at -O1.
+# headers -O0 (7-9x less compile CPU than -O1, docs/arms.md), and so their
+# double intermediates (logging, verification) too.
 set_source_files_properties(${RLFJ_ROBOT_O1_SOURCES} PROPERTIES COMPILE_OPTIONS "-O1;-g0")
 # -O0 makes the arms' complex evaluations ~2.7x slower (docs/arms.md); who
 # runs many `rlfj tune` passes on an arm can trade build time back for them.
 set(RLFJ_LARGE_COMPLEX_OPTIONS "-O0;-g0" CACHE STRING
-    "Compile options of the complex-step units of generated headers over 128 KiB (e.g. -O1;-g0)")
-set_source_files_properties(${RLFJ_ROBOT_LARGE_COMPLEX_SOURCES} PROPERTIES COMPILE_OPTIONS "${RLFJ_LARGE_COMPLEX_OPTIONS}")
+    "Compile options of the complex-step and intermediates units of generated headers over 128 KiB (e.g. -O1;-g0)")
+set_source_files_properties(${RLFJ_ROBOT_LARGE_OFFLINE_SOURCES} PROPERTIES COMPILE_OPTIONS "${RLFJ_LARGE_COMPLEX_OPTIONS}")
 if(RLFJ_SANITIZE)
   # Instrumenting puma560's 8000 lines of straight-line arithmetic takes GCC
   # over half an hour; the generated code only reads and writes the caller's

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <vector>
 
 #include "core/block_names.h"
 #include "core/checked_file.h"
@@ -23,6 +24,18 @@ namespace rlfj {
 namespace {
 
 std::string Quote(const std::string& s) { return GnuplotQuote(s); }
+
+// The log's columns `entries` as gnuplot data blocks: per entry k the rows
+// "t,value,k" (plots.gp's datafile separator is ','), then a blank line,
+// which ends the line being drawn.
+std::string EstimateBlocks(const LogTable& log, const std::vector<size_t>& entries) {
+  std::string out;
+  for (size_t k = 0; k < entries.size(); ++k) {
+    for (const auto& row : log.rows) out += fmt::format("{:.9g},{:.9g},{}\n", row[0], row[entries[k]], k);
+    out += "\n";
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -84,15 +97,27 @@ std::string WritePlots(const std::string& run_dir, const LogTable& log, int n, c
                    {"filter_estimates.png", block::theta_f_hat, "estimates of (B_i/J_i, K_mi/J_i, 1/J_i)"},
                    {"link_estimates.png", block::Phi_v_hat, "estimate of Phi_v = K_mx^-1 theta_x (eq. 20)"}};
   for (const auto& f : estimates) {
-    std::string series;
+    std::vector<size_t> entries;
     const std::string prefix = std::string(f.block) + "[";  // the log columns of the block's entries
     for (size_t c = 0; c < log.columns.size(); ++c)
-      if (log.columns[c].rfind(prefix, 0) == 0)
+      if (log.columns[c].rfind(prefix, 0) == 0) entries.push_back(c);
+    if (entries.empty()) continue;
+    std::string series, plot_title = title;
+    if (entries.size() <= kTitledEstimateSeries) {
+      for (size_t c : entries)
         series += fmt::format("{}{} skip 1 using 1:{} with lines lw 1.5 title {}", series.empty() ? "" : ", ", data,
                               c + 1, Quote(log.columns[c]));
-    if (series.empty()) continue;
+    } else {
+      // gnuplot reads the data file once per plotted series: 252 series of
+      // a 6-DOF arm's Φ̂_v over the whole log took it over a minute. One file
+      // with a block per entry (t, value, entry index), read once instead.
+      const std::string dat = std::string(f.block) + ".dat";
+      WriteFileChecked((dir / dat).string(), EstimateBlocks(log, entries));
+      series = fmt::format("{} using 1:2:3 with lines lw 1 lc variable notitle", Quote(dat));
+      plot_title += fmt::format(" ({} entries, one colour per entry)", entries.size());
+    }
     gp += fmt::format("set output {}\nset title {}\nset ylabel {}\nplot {}\nunset output\n",
-                      Quote(f.file), Quote(title), Quote(f.ylabel), series);
+                      Quote(f.file), Quote(plot_title), Quote(f.ylabel), series);
   }
   // The output-feedback observer's error q_m − x̂1 (docs/ofb.md), when logged.
   std::string observer;

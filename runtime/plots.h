@@ -1,6 +1,7 @@
 #ifndef RLFJ_RUNTIME_PLOTS_H_
 #define RLFJ_RUNTIME_PLOTS_H_
 
+#include <cstddef>
 #include <string>
 
 #include "runtime/csv_log.h"
@@ -19,6 +20,9 @@ namespace rlfj {
 // plots.gp throws WriteError like any other output. plots.gp names its files
 // relative to plots/, so the folder can be swapped in or moved.
 std::string WritePlots(const std::string& run_dir, const LogTable& log, int n, const std::string& title);
+// An estimate block with more entries than this is plotted untitled from
+// plots/<block>.dat, one data block per entry, read by gnuplot once.
+inline constexpr size_t kTitledEstimateSeries = 12;
 
 // Runs `gnuplot script` in folder `dir` with stdin and stdout on /dev/null
 // and stderr into the file `err`. Returns gnuplot's exit status, or 127 when

@@ -8,6 +8,8 @@
 // RLFJ_EXPORT_HPP, RLFJ_EXPORT_NS, RLFJ_EXPORT_SCENARIO and RLFJ_EXPORT_CASE select it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -81,6 +83,9 @@ TEST(ExportEquivalence, RLFJ_EXPORT_CASE) {
   // tanh filter leaving its domain, a status code of step): the divergence
   // guard, which would stop them a few samples earlier, is lifted.
   s.options.stop_when.max_abs_u = s.options.stop_when.max_abs_error = 1e300;
+  // At most 3e5 samples (the first 10 s at 30 kHz; the 2.5 kHz cases whole):
+  // every one is compared bit for bit, and the 60 s at 30 kHz took 70-80 s.
+  s.options.t_final = std::min(s.options.t_final, s.options.t0 + 3e5 / s.options.sample_rate);
   ASSERT_EQ(s.options.mode, SimulationMode::kSampledData);
   ASSERT_EQ(s.options.discretisation, ControllerDiscretisation::kForwardEuler);
   const auto* runtime = dynamic_cast<const GeneratedController*>(s.controller.get());

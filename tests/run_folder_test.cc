@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 
 #include "runtime/controller_registry.h"
 #include "runtime/csv_log.h"
+#include "runtime/plots.h"
 #include "runtime/scenario.h"
 #include "tests/failing_controller.h"
 
@@ -189,6 +191,68 @@ TEST_F(RunFolderTest, LogReaderDropsOnlyAnIncompleteLastLine) {
   EXPECT_EQ(log.rows[1], (std::vector<double>{0.5, 2}));
   EXPECT_EQ(ReadLogCsv(Write("c.csv", "t,x\n0,1\n1,3\n")).rows.size(), 2u);
   EXPECT_THROW(ReadLogCsv(Write("m.csv", "t,x\n0,1\n0.5\n1,3\n")), std::runtime_error);
+}
+
+// A 6-DOF arm's PSFB logs 252 entries of Φ̂_v: plotted series by series,
+// gnuplot re-read the 661-column log for each (70 s for 20 s of the PUMA at
+// 100 Hz). Large blocks go to one data file with a block per entry, which
+// must hold the log's values; small blocks keep one titled series each.
+TEST_F(RunFolderTest, LargeEstimateBlocksArePlottedFromOneDataFile) {
+  LogTable log;
+  log.columns = {"t", "e1", "deflection1", "u1"};
+  const int big = static_cast<int>(kTitledEstimateSeries) + 18, small = 3;
+  for (int k = 0; k < big; ++k) log.columns.push_back("Phi_v_hat[" + std::to_string(k) + "]");
+  for (int k = 0; k < small; ++k) log.columns.push_back("theta_L_hat[" + std::to_string(k) + "]");
+  const int rows = 50;
+  for (int r = 0; r < rows; ++r) {
+    std::vector<double> row = {0.01 * r, 1e-3 * r, 2e-3 * r, 0.5 + 0.01 * r};
+    for (int k = 0; k < big + small; ++k) row.push_back(k + 0.001 * r);
+    log.rows.push_back(row);
+  }
+  const fs::path run = dir_ / "run";
+  fs::create_directories(run);
+  {
+    std::ofstream csv(run / "log.csv");  // what plots.gp reads for the per-joint figures
+    for (size_t c = 0; c < log.columns.size(); ++c) csv << (c ? "," : "") << log.columns[c];
+    csv << "\n";
+    for (const auto& row : log.rows) {
+      for (size_t c = 0; c < row.size(); ++c) csv << (c ? "," : "") << row[c];
+      csv << "\n";
+    }
+  }
+  ASSERT_EQ(WritePlots(run.string(), log, 1, "fixture"), "");
+  const std::string gp = Read(run / "plots" / "plots.gp");
+  size_t from_dat = 0, titled = 0;
+  for (size_t at = gp.find("'Phi_v_hat.dat'"); at != std::string::npos; at = gp.find("'Phi_v_hat.dat'", at + 1))
+    ++from_dat;
+  for (size_t at = gp.find("title 'theta_L_hat["); at != std::string::npos; at = gp.find("title 'theta_L_hat[", at + 1))
+    ++titled;
+  EXPECT_EQ(from_dat, 1u) << gp;
+  EXPECT_EQ(titled, static_cast<size_t>(small)) << gp;
+  EXPECT_EQ(gp.find("title 'Phi_v_hat["), std::string::npos) << gp;
+  EXPECT_GT(fs::file_size(run / "plots" / "link_estimates.png"), 1000u);
+
+  // Block k holds "t,Φ̂_v[k],k" for every row, each block ended by a blank line.
+  std::ifstream in(run / "plots" / "Phi_v_hat.dat");
+  std::string line;
+  int blocks = 0, r = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) {
+      EXPECT_EQ(r, rows) << "block " << blocks;
+      ++blocks, r = 0;
+      continue;
+    }
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream cells(line);
+    double t = 0, v = 0;
+    int k = -1;
+    cells >> t >> v >> k;
+    EXPECT_EQ(k, blocks);
+    EXPECT_NEAR(t, log.rows[r][0], 1e-9);
+    EXPECT_NEAR(v, log.rows[r][4 + blocks], 1e-8 * std::abs(log.rows[r][4 + blocks]));
+    ++r;
+  }
+  EXPECT_EQ(blocks, big);
 }
 
 }  // namespace
