@@ -1,9 +1,4 @@
 cmake_minimum_required(VERSION 3.25)
-# Release at -O2 (CMake's default is -O3), as Debian builds its packages: the
-# hot numerical code is the generated code (its own -O2, runtime/CMakeLists.txt),
-# CVODE and LAPACK; -O3 cost 15-17 % more compile CPU on the library units
-# measured (docs/development.md). A cache set on the command line wins.
-set(CMAKE_CXX_FLAGS_RELEASE_INIT "-O2 -DNDEBUG")
 project(rlfj VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
