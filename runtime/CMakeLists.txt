@@ -128,7 +128,7 @@ set_source_files_properties(${RLFJ_ROBOT_SOURCES} PROPERTIES COMPILE_OPTIONS "-O
 # headers -O0 (7-9x less compile CPU than -O1, docs/arms.md), and so their
 # double intermediates (logging, verification) too.
 set_source_files_properties(${RLFJ_ROBOT_O1_SOURCES} PROPERTIES COMPILE_OPTIONS "-O1;-g0")
-# -O0 makes the arms' complex evaluations ~2.7x slower (docs/arms.md); who
+# -O0 makes the arms' complex-step work ~2.7x slower (docs/arms.md); who
 # runs many `rlfj tune` passes on an arm can trade build time back for them.
 set(RLFJ_LARGE_COMPLEX_OPTIONS "-O0;-g0" CACHE STRING
     "Compile options of the complex-step and intermediates units of generated headers over 128 KiB (e.g. -O1;-g0)")

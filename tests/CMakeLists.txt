@@ -9,9 +9,9 @@ function(rlfj_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${RLFJ_SOURCE_ROOT})
-  # The code under test is in the libraries, built as configured; a test's own
-  # unit compiles in 60 % of the CPU at -O1 (gain_analysis_test: 14.9 s at
-  # -O3, 8.9 s at -O1), and the build is most of CI's time.
+  # The code under test is in the libraries, built as configured; the tests'
+  # own units at -O1 take 80 % of their -O3 compile CPU (567 s against 708 s
+  # for all 53; docs/development.md), and the build is most of CI's time.
   target_compile_options(${name} PRIVATE -O1)
   target_compile_definitions(${name} PRIVATE
     RLFJ_SOURCE_DIR="${RLFJ_SOURCE_ROOT}"
