@@ -212,13 +212,10 @@ TEST_F(RunFolderTest, LargeEstimateBlocksArePlottedFromOneDataFile) {
   const fs::path run = dir_ / "run";
   fs::create_directories(run);
   {
-    std::ofstream csv(run / "log.csv");  // what plots.gp reads for the per-joint figures
-    for (size_t c = 0; c < log.columns.size(); ++c) csv << (c ? "," : "") << log.columns[c];
-    csv << "\n";
-    for (const auto& row : log.rows) {
-      for (size_t c = 0; c < row.size(); ++c) csv << (c ? "," : "") << row[c];
-      csv << "\n";
-    }
+    CsvLogWriter csv((run / "log.csv").string());  // what plots.gp reads for the per-joint figures
+    csv.Begin(log.columns);
+    for (const auto& row : log.rows) csv.Row(row);
+    csv.Close();
   }
   ASSERT_EQ(WritePlots(run.string(), log, 1, "fixture"), "");
   const std::string gp = Read(run / "plots" / "plots.gp");
