@@ -17,10 +17,11 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   // The state layout, declared once: each block's derivative and initial
   // value are set below as they are derived.
   d.states = {L.InputBlockOf(block::p), L.InputBlockOf(block::w),
-              InputBlock(block::rho, rho, "observer auxiliary state ϱ, eq. (86) corrected; x̂1 = ϱ − K_m e (88)"),
+              InputBlock(block::rho, rho, "observer auxiliary state ϱ, eq. (86) corrected; x̂1 = ϱ − k_o e (88)"),
               InputBlock(block::x2_hat, x2_hat, "observer estimate x̂2 of the actuator velocity q̇_m, eq. (87)")};
   const symbol ks("ks"), kn7("kn7"), kn8("kn8");
-  const auto J = NumberedSymbols("J", n), B = NumberedSymbols("B", n), Km = NumberedSymbols("Km", n);
+  const auto J = NumberedSymbols("J", n), B = NumberedSymbols("B", n), Km = NumberedSymbols("Km", n),
+             Ko = NumberedSymbols("ko", n);
   d.gains = {L.InputBlockOf(block::k),
              L.InputBlockOf(block::Psi),
              L.InputBlockOf(block::alpha1),
@@ -29,6 +30,7 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
              InputBlock(block::k_s, {ks}, "control gain k_s, eqs. (89), (91)"),
              InputBlock(block::k_n7, {kn7}, "nonlinear damping gain of x_2d, eq. (91)"),
              InputBlock(block::k_n8, {kn8}, "nonlinear damping gain of u, eq. (89)"),
+             InputBlock(block::k_o, Ko, "diagonal observer gain k_o of (86), (88); the paper has K_m"),
              InputBlock(block::J, J, "known actuator inertia J (exact model knowledge of the actuator, Section 5)"),
              InputBlock(block::B, B, "known actuator damping B"),
              InputBlock(block::K_m, Km, "known joint stiffness K_m"),
@@ -47,15 +49,16 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   const auto &e = L.e, &y = L.y, &q_md = L.q_md;
   const auto& eta = L.eta;
   d.y = y;
-  // Observer (86)–(88). The paper's injection K_m(Tanh(e) + Tanh(e_f)) gives
-  // x̂̇1 = x̂2 − K_m η only for α1 = α2 = 1; K_m(α1 Tanh(e) + α2 Tanh(e_f)) does
-  // for all gains, and x̂̇1 = x̂2 − K_m η is what cancels the link's −ηᵀK_m x̃1
-  // against the observer's x̃1ᵀK_m η in V5 (docs/ofb.md).
+  // Observer (86)–(88) with its gain k_o (the paper's K_m). The paper's
+  // injection K_m(Tanh(e) + Tanh(e_f)) gives x̂̇1 = x̂2 − K_m η only for
+  // α1 = α2 = 1; k_o(α1 Tanh(e) + α2 Tanh(e_f)) gives x̂̇1 = x̂2 − k_o η for all
+  // gains, whose x̃1ᵀK_m η in V5 (weight K_m k_o⁻¹ on x̃1) cancels the link's
+  // −ηᵀK_m x̃1 (docs/ofb.md). k_o = K_m is the paper; stiff joints need less.
   std::vector<ex> x1_hat(n), rho_dot(n);
   GiNaC::exmap seed = L.seeds;
   for (int i = 0; i < n; ++i) {
-    x1_hat[i] = dag.Add(rho[i] - Km[i] * e[i]);                          // eq. (88)
-    rho_dot[i] = dag.Add(x2_hat[i] - Km[i] * L.s_e[i]);                  // eq. (86), corrected
+    x1_hat[i] = dag.Add(rho[i] - Ko[i] * e[i]);                          // eq. (88)
+    rho_dot[i] = dag.Add(x2_hat[i] - Ko[i] * L.s_e[i]);                  // eq. (86), corrected
     seed[rho[i]] = rho_dot[i];
     // eq. (87); its u makes x̂̇2 unusable inside u, which the proof checks.
     seed[x2_hat[i]] = (Km[i] * (d.q[i] - x1_hat[i]) - B[i] * x2_hat[i] + u_sym[i]) / J[i];
@@ -75,11 +78,11 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   for (int i = 0; i < n; ++i)  // (23) with the observer's x̂1 for q_m
     eta_L[i] = dag.Add(q_md[i] - (opt.eta_L_from_q_m ? ex(d.q_m[i]) : x1_hat[i]));
 
-  // (91): η̇_L = Ω1 + (Ω2 + K_m) η − x̂2, and the link error system adds ηᵀK_m η_L,
-  // so the η–η_L cross term is η_Lᵀ(Ω2 + 2K_m)η ("2K_f" in the paper):
-  // x_2d = Ω1 + k_s η_L + k_n7 (Ω2 + 2K_m)(Ω2 + 2K_m)ᵀ η_L, damping on η_L.
+  // (91): η̇_L = Ω1 + (Ω2 + k_o) η − x̂2, and the link error system adds ηᵀK_m η_L,
+  // so the η–η_L cross term is η_Lᵀ(Ω2 + k_o + K_m)η ("2K_f" in the paper):
+  // x_2d = Ω1 + k_s η_L + k_n7 (Ω2 + k_o + K_m)(Ω2 + k_o + K_m)ᵀ η_L, damping on η_L.
   std::vector<ex> Omega2K(Omega2);
-  for (int i = 0; i < n; ++i) Omega2K[i * n + i] = dag.Add(Omega2[i * n + i] + 2 * Km[i]);
+  for (int i = 0; i < n; ++i) Omega2K[i * n + i] = dag.Add(Omega2[i * n + i] + Ko[i] + Km[i]);
   const std::vector<ex> damp_L = OuterTimes(dag, n, Omega2K, eta_L);
   std::vector<ex> x_2d(n), eta_a(n);
   for (int i = 0; i < n; ++i) {
@@ -108,11 +111,11 @@ ControllerDerivation DeriveOfb(SymbolicModel& m, const OfbOptions& opt) {
   d.State(block::rho).derivative = rho_dot;
   d.State(block::x2_hat).derivative = x2_hat_dot;
   // x(0): p = k e (e_f(0) = 0), w = −Y_dxᵀ e (Φ̂_v(0) = Phi_v_hat0), x̂1(0) = q(0)
-  // (ϱ = q + K_m e), x̂2(0) = 0: the actuator assumed at rest at the link position.
+  // (ϱ = q + k_o e), x̂2(0) = 0: the actuator assumed at rest at the link position.
   for (int i = 0; i < n; ++i) d.State(block::p).initial.push_back(dag.Add(L.K[i] * e[i]));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < p; ++j) d.State(block::w).initial.push_back(dag.Add(-L.Yd[i * p + j] * e[i]));
-  for (int i = 0; i < n; ++i) d.State(block::rho).initial.push_back(dag.Add(d.q[i] + Km[i] * e[i]));
+  for (int i = 0; i < n; ++i) d.State(block::rho).initial.push_back(dag.Add(d.q[i] + Ko[i] * e[i]));
   d.State(block::x2_hat).initial.assign(n, ex(0));
 
   d.intermediates = L.Intermediates();

@@ -72,6 +72,7 @@ inline constexpr const char* x2_hat = "x2_hat";  // observer estimate x̂2 (87)
 inline constexpr const char* k_s = "k_s";        // (89), (91)
 inline constexpr const char* k_n7 = "k_n7";      // (91)
 inline constexpr const char* k_n8 = "k_n8";      // (89)
+inline constexpr const char* k_o = "k_o";        // observer gain of (86), (88); the paper's K_m
 inline constexpr const char* J = "J";            // known actuator parameters
 inline constexpr const char* B = "B";
 inline constexpr const char* K_m = "K_m";

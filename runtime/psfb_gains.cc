@@ -32,6 +32,8 @@ std::vector<double> PackGains(const RobotModel& robot, std::string_view kind, co
       v = robot.B;
     } else if (b.name == block::K_m) {
       v = robot.K_m;
+    } else if (b.name == block::k_o) {
+      v = robot.K_m;  // the paper's observer gain, (86), (88)
     } else if (IsInitialEstimate(b.name)) {
       v = {0.0};
     } else {

@@ -84,9 +84,28 @@ TEST(OfbGains, KnownActuatorParametersDefaultToTheDescription) {
        {"k_n8", {1e-7}}, {"Gamma", {0.1}}});
   const BlockInfo& J = GeneratedControllerInfo::Find(r.ofb.gain_blocks, "J");
   const BlockInfo& K = GeneratedControllerInfo::Find(r.ofb.gain_blocks, "K_m");
+  const BlockInfo& ko = GeneratedControllerInfo::Find(r.ofb.gain_blocks, "k_o");
   EXPECT_EQ(packed[J.offset + 0], 2.5);  // robots/imi2.yaml
   EXPECT_EQ(packed[K.offset + 1], 18.0);
+  EXPECT_EQ(packed[ko.offset + 0], 150.0);  // unset: the paper's observer gain K_m
+  EXPECT_EQ(packed[ko.offset + 1], 18.0);
   EXPECT_THROW(PackGains(r, "ofb", {{"k_L", {1}}}), std::invalid_argument);
+}
+
+// The observer gain enters x̂1 = ϱ − k_o e (88) and nothing else at a fixed
+// state: changing k_o from K_m moves x̂1 by Δk_o e.
+TEST(OfbGains, ObserverGainScalesTheErrorInTheEstimate) {
+  const RobotModel& r = FindRobot("imi2");
+  const GeneratedControllerInfo& c = r.ofb;
+  const ClosedLoopPoint pt = RandomClosedLoopPoints(r, 1, 3, "ofb").front();
+  const BlockInfo& ko = GeneratedControllerInfo::Find(c.gain_blocks, "k_o");
+  const BlockInfo& x1 = GeneratedControllerInfo::Find(c.intermediate_blocks, "x1_hat");
+  const BlockInfo& rho = GeneratedControllerInfo::Find(c.state_blocks, "rho");
+  std::vector<double> gains = pt.gains, I(c.num_intermediates);
+  for (int i = 0; i < 2; ++i) gains[ko.offset + i] = 0.5 + i;
+  c.f.intermediates(pt.jet.data(), pt.q.data(), pt.q_m.data(), pt.x.data(), gains.data(), I.data());
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(I[x1.offset + i], pt.x[rho.offset + i] - (0.5 + i) * (pt.jet[i] - pt.q[i]), 1e-12) << i;
 }
 
 // Sets ϱ and x̂2 so that η_L = q_md − x̂1 = 0 and η_a = x_2d − x̂2 = 0, and the
@@ -99,7 +118,7 @@ ClosedLoopPoint OnTheObserverTarget(const RobotModel& r, ClosedLoopPoint pt) {
   auto S = [&](const char* name) { return GeneratedControllerInfo::Find(c.state_blocks, name); };
   std::vector<double> inter(c.num_intermediates);
   c.f.intermediates(pt.jet.data(), pt.q.data(), pt.q_m.data(), pt.x.data(), pt.gains.data(), inter.data());
-  for (int i = 0; i < r.dof; ++i) pt.x[S("rho").offset + i] += inter[I("eta_L").offset + i];  // x̂1 = ϱ − K_m e
+  for (int i = 0; i < r.dof; ++i) pt.x[S("rho").offset + i] += inter[I("eta_L").offset + i];  // x̂1 = ϱ − k_o e
   c.f.intermediates(pt.jet.data(), pt.q.data(), pt.q_m.data(), pt.x.data(), pt.gains.data(), inter.data());
   for (int i = 0; i < r.dof; ++i) {
     pt.x[S("x2_hat").offset + i] = inter[I("x_2d").offset + i];

@@ -259,15 +259,16 @@ FlowSignals PsfbRtilde(const RobotModel& robot) {
 std::vector<IdentityRow> OfbIdentities() {
   // The OFB's known actuator parameters and observer signals at a point.
   struct Ofb {
-    Eigen::VectorXd Km, J, B, eta_L, eta_a, x1_tilde, x2_tilde, damp_L, damp_a, cross_L, cross_a, o2, o4;
+    Eigen::VectorXd Km, Ko, J, B, eta_L, eta_a, x1_tilde, x2_tilde, damp_L, damp_a, cross_L, cross_a, o2, o4;
     explicit Ofb(const CheckPoint& c) {
       const int n = c.n();
       const BlockInfo O2 = c.Inter(block::Omega_2), O4 = c.Inter(block::Omega_4), x1 = c.Inter(block::x1_hat),
                       x2 = c.StateBlock(block::x2_hat);
-      for (Eigen::VectorXd* v : {&Km, &J, &B, &eta_L, &eta_a, &x1_tilde, &x2_tilde}) v->resize(n);
+      for (Eigen::VectorXd* v : {&Km, &Ko, &J, &B, &eta_L, &eta_a, &x1_tilde, &x2_tilde}) v->resize(n);
       Eigen::MatrixXd Om2(n, n), Om4(n, n);
       for (int i = 0; i < n; ++i) {
         Km[i] = c.Gain(block::K_m, i);
+        Ko[i] = c.Gain(block::k_o, i);
         J[i] = c.Gain(block::J, i);
         B[i] = c.Gain(block::B, i);
         eta_L[i] = c.At(c.Inter(block::eta_L), i);
@@ -279,10 +280,10 @@ std::vector<IdentityRow> OfbIdentities() {
           Om4(i, j) = c.At(O4, i, j);
         }
       }
-      const Eigen::MatrixXd Om2K = Om2 + 2 * Eigen::MatrixXd(Km.asDiagonal());
+      const Eigen::MatrixXd Om2K = Om2 + Eigen::MatrixXd((Ko + Km).asDiagonal());
       damp_L = c.Gain(block::k_n7) * Om2K * (Om2K.transpose() * eta_L);
       damp_a = c.Gain(block::k_n8) * Om4 * (Om4.transpose() * eta_a);
-      cross_L = (Om2 + Eigen::MatrixXd(Km.asDiagonal())) * c.eta;
+      cross_L = (Om2 + Eigen::MatrixXd(Ko.asDiagonal())) * c.eta;
       cross_a = Om4 * c.eta;
       o2 = Om2 * c.eta;
       o4 = Om4 * c.eta;
@@ -300,13 +301,13 @@ std::vector<IdentityRow> OfbIdentities() {
                                }
                                return r;
                              }};
-  const IdentityRow x1_hat_dot{"x1_hat_dot = x2_hat - K_m eta (86)-(88)", IdentityRow::kAlongFlow,
+  const IdentityRow x1_hat_dot{"x1_hat_dot = x2_hat - k_o eta (86)-(88)", IdentityRow::kAlongFlow,
                                [](const CheckPoint& c, Rates rates) {
                                  const BlockInfo x1 = c.Inter(block::x1_hat);
                                  IdentityResidual r = Sized(c.n());
                                  for (int i = 0; i < c.n(); ++i) {
                                    r.lhs[i] = CheckPoint::Rate(rates, x1, i);
-                                   r.rhs[i] = c.State(block::x2_hat, i) - c.Gain(block::K_m, i) * c.eta[i];
+                                   r.rhs[i] = c.State(block::x2_hat, i) - c.Gain(block::k_o, i) * c.eta[i];
                                  }
                                  return r;
                                }};
@@ -321,7 +322,7 @@ std::vector<IdentityRow> OfbIdentities() {
                                }
                                return r;
                              }};
-  // η̇_L = −k_s η_L − k_n7 (Ω2 + 2K_m)(Ω2 + 2K_m)ᵀ η_L + η_a + (Ω2 + K_m) η.
+  // η̇_L = −k_s η_L − k_n7 (Ω2 + k_o + K_m)(Ω2 + k_o + K_m)ᵀ η_L + η_a + (Ω2 + k_o) η.
   const IdentityRow eta_L_dot{"eta_L_dot: closed loop (91)", IdentityRow::kAlongFlow, [](const CheckPoint& c, Rates rates) {
                                 const Ofb o(c);
                                 const BlockInfo eta_L = c.Inter(block::eta_L), O1 = c.Inter(block::Omega_1);
@@ -347,14 +348,14 @@ std::vector<IdentityRow> OfbIdentities() {
                                 return r;
                               }};
   // Observer error with the true plant (known J, B, K_m equal to the truth here).
-  const IdentityRow x1_tilde_dot{"x1_tilde_dot = x2_tilde + K_m eta", IdentityRow::kAlongFlow,
+  const IdentityRow x1_tilde_dot{"x1_tilde_dot = x2_tilde + k_o eta", IdentityRow::kAlongFlow,
                                  [](const CheckPoint& c, Rates rates) {
                                    const Ofb o(c);
                                    const BlockInfo x1 = c.Inter(block::x1_hat);
                                    IdentityResidual r = Sized(c.n());
                                    for (int i = 0; i < c.n(); ++i) {
                                      r.lhs[i] = c.pt.q_m_dot[i] - CheckPoint::Rate(rates, x1, i);
-                                     r.rhs[i] = o.x2_tilde[i] + o.Km[i] * c.eta[i];
+                                     r.rhs[i] = o.x2_tilde[i] + o.Ko[i] * c.eta[i];
                                    }
                                    return r;
                                  }};

@@ -41,11 +41,11 @@ struct ControllerCheckOptions {
 // directly. Residuals are relative to the largest term of each identity.
 //
 // For ofb (Section 5, docs/ofb.md): Ẏ_dx, Ÿ_dx; q̇_md = Ω1 + Ω2 η (92); ẏ (22);
-// Φ̂̇_v (30); x̂̇1 = x̂2 − K_m η (the corrected observer 86–88); ẋ_2d = Ω3 + Ω4 η
-// (93); the closed-loop error dynamics η̇_L = −k_s η_L − k_n7 (Ω2 + 2K_m)(Ω2 +
-// 2K_m)ᵀ η_L + η_a + (Ω2 + K_m) η and η̇_a = −k_s η_a − η_L + Ω4 η − k_n8 Ω4 Ω4ᵀ
-// η_a; and the observer error x̃̇1 = x̃2 + K_m η, J x̃̇2 = −K_m x̃1 − B x̃2 with the
-// true plant.
+// Φ̂̇_v (30); x̂̇1 = x̂2 − k_o η (the corrected observer 86–88); ẋ_2d = Ω3 + Ω4 η
+// (93); the closed-loop error dynamics η̇_L = −k_s η_L − k_n7 Ω2K Ω2Kᵀ η_L + η_a
+// + (Ω2 + k_o) η with Ω2K = Ω2 + k_o + K_m, and η̇_a = −k_s η_a − η_L + Ω4 η −
+// k_n8 Ω4 Ω4ᵀ η_a; and the observer error x̃̇1 = x̃2 + k_o η, J x̃̇2 = −K_m x̃1 −
+// B x̃2 with the true plant.
 VerifyReport VerifyController(const RobotModel& robot, const ControllerCheckOptions& options = {});
 
 // Random closed-loop points as used by VerifyController, for controller `kind`.

@@ -273,7 +273,7 @@ ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains,
     pt.x[GeneratedControllerInfo::Find(info.state_blocks, block).offset + i] = v;
   };
   if (kind == "ofb") {
-    // The observer at the plant's rest state: x̂1 = ϱ − K_m e = q_m (e = 0), x̂2 = 0.
+    // The observer at the plant's rest state: x̂1 = ϱ − k_o e = q_m (e = 0), x̂2 = 0.
     for (int i = 0; i < n; ++i) set(block::rho, i, pt.q_m[i]);
     SettleRestPoint(r, &pt);
     return pt;

@@ -42,7 +42,7 @@ struct TuningOptions {
 // The non-adaptive gains of the output-feedback controller (J, B, K_m are
 // the plant's known parameters, not gains to tune).
 inline const std::vector<std::string> kOfbTunedBlocks = {block::k,      block::Psi, block::alpha1, block::alpha2,
-                                                         block::alpha3, block::k_s, block::k_n7,   block::k_n8};
+                                                         block::alpha3, block::k_s, block::k_n7,   block::k_n8, block::k_o};
 
 struct TuningResult {
   PsfbGainMap gains;

@@ -42,7 +42,8 @@ S V5(const RobotModel& r, const Layout& L, const std::vector<S>& q, const std::v
     // ln cosh(e_f) = −½ ln(1 − y²) with y = Tanh(e_f).
     V += g(block::Psi, i) * g(block::K_m, i) * (log(cosh(e)) - 0.5 * log(1.0 - y * y));
     const S x1t = q_m[i] - at(block::x1_hat, i), x2t = q_m_dot[i] - x[L.S(block::x2_hat).offset + i];
-    V += 0.5 * x1t * x1t + 0.5 * g(block::J, i) / g(block::K_m, i) * x2t * x2t;
+    // Observer error weighted K_m k_o⁻¹ and J k_o⁻¹ (the paper's 1 and J K_m⁻¹ at k_o = K_m).
+    V += 0.5 * g(block::K_m, i) / g(block::k_o, i) * x1t * x1t + 0.5 * g(block::J, i) / g(block::k_o, i) * x2t * x2t;
     V += 0.5 * at(block::eta_a, i) * at(block::eta_a, i) + 0.5 * at(block::eta_L, i) * at(block::eta_L, i);
   }
   if constexpr (std::is_same_v<S, double>)
@@ -83,7 +84,7 @@ namespace {
 // the controller's intermediates I there.
 struct AnalysisSignals {
   double a1 = 0, a2 = 0, a3 = 0, ks = 0, kn7 = 0, kn8 = 0;
-  Eigen::VectorXd eta, th, y, etaL, etaa, x2t, x1t, Km, K, Psi, Bk, Jk;
+  Eigen::VectorXd eta, th, y, etaL, etaa, x2t, x1t, Km, Ko, K, Psi, Bk, Jk;
   Eigen::MatrixXd M, Vm, Om2, Om4, Yx;
   Eigen::VectorXd Phit;  // Φ − Φ̂_v
   int p = 0;             // entries of Φ̂_v per joint
@@ -101,7 +102,7 @@ AnalysisSignals GatherSignals(const RobotModel& robot, const Layout& L, const Cl
   a.a1 = g(block::alpha1), a.a2 = g(block::alpha2), a.a3 = g(block::alpha3), a.ks = g(block::k_s);
   a.kn7 = g(block::k_n7), a.kn8 = g(block::k_n8);
   a.eta = TrueEta(L.info, pt, I);
-  for (Eigen::VectorXd* v : {&a.th, &a.y, &a.etaL, &a.etaa, &a.x2t, &a.x1t, &a.Km, &a.K, &a.Psi, &a.Bk, &a.Jk})
+  for (Eigen::VectorXd* v : {&a.th, &a.y, &a.etaL, &a.etaa, &a.x2t, &a.x1t, &a.Km, &a.Ko, &a.K, &a.Psi, &a.Bk, &a.Jk})
     v->resize(n);
   for (Eigen::MatrixXd* m : {&a.M, &a.Vm, &a.Om2, &a.Om4}) m->resize(n, n);
   a.Yx.resize(n, L.I(block::Y_dx).cols);
@@ -116,6 +117,7 @@ AnalysisSignals GatherSignals(const RobotModel& robot, const Layout& L, const Cl
     a.x1t[i] = pt.q_m[i] - at(block::x1_hat, i);
     a.x2t[i] = pt.q_m_dot[i] - pt.x[L.S(block::x2_hat).offset + i];
     a.Km[i] = g(block::K_m, i);
+    a.Ko[i] = g(block::k_o, i);
     a.K[i] = g(block::k, i);
     a.Psi[i] = g(block::Psi, i);
     a.Bk[i] = g(block::B, i);
@@ -157,7 +159,7 @@ Eigen::VectorXd Chi(const AnalysisSignals& a, const ClosedLoopPoint& pt, const C
 std::vector<double> TermsOfV5Dot(const AnalysisSignals& a, const Eigen::VectorXd& chi, const ClosedLoopPoint& pt,
                                  const Layout& L, bool* gamma_positive) {
   const Eigen::VectorXd &eta = a.eta, &etaL = a.etaL, &etaa = a.etaa, &Km = a.Km;
-  const Eigen::MatrixXd Om2K = a.Om2 + 2 * Eigen::MatrixXd(Km.asDiagonal());
+  const Eigen::MatrixXd Om2K = a.Om2 + Eigen::MatrixXd((a.Ko + Km).asDiagonal());
   std::vector<double> terms = {
       -a.a1 * (a.Psi.array() * Km.array() * a.th.array().square()).sum(),
       -a.a3 * (a.Psi.array() * Km.array() * a.y.array().square()).sum(),
@@ -169,7 +171,7 @@ std::vector<double> TermsOfV5Dot(const AnalysisSignals& a, const Eigen::VectorXd
       -a.ks * etaa.squaredNorm(),
       -a.kn8 * (a.Om4.transpose() * etaa).squaredNorm(),
       etaa.dot(a.Om4 * eta),
-      -(a.Bk.array() / Km.array() * a.x2t.array().square()).sum()};
+      -(a.Bk.array() / a.Ko.array() * a.x2t.array().square()).sum()};
   *gamma_positive = true;
   const BlockInfo& Gamma = L.G(block::Gamma);
   for (int k = 0; k < a.Phit.size(); ++k)
@@ -188,7 +190,7 @@ LyapunovPoint EvaluatePoint(const RobotModel& robot, const Layout& L, const Clos
   const ClosedLoopEval<double> ev = EvaluateAt(loop, pt, "Lyapunov check");
   // The terms from the complex-arithmetic evaluation the complex step
   // differentiates: with stiff gains one ulp of difference between a real
-  // and a complex tanh, times k_n7 (Ω2 + 2K_m)², is not negligible.
+  // and a complex tanh, times k_n7 (Ω2 + k_o + K_m)², is not negligible.
   std::vector<double> I;
   for (const Cplx& v : EvaluateAt(cloop, pt, "Lyapunov check").inter) I.push_back(v.real());
   const FlowSignals v5 = [&](const FlowState& s, const ClosedLoopEval<Cplx>& e) {
@@ -269,6 +271,11 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
   const BlockInfo& kb = L.G(block::k);
   for (const ClosedLoopPoint& pt : points) {
     if (pt.kind != "ofb") throw std::invalid_argument("CheckOfbLyapunov: points of controller '" + pt.kind + "'");
+    const BlockInfo& ko = L.G(block::k_o);
+    for (int i = 0; i < ko.size(); ++i)
+      if (!(pt.gains[ko.offset + i] > 0))
+        throw std::invalid_argument(fmt::format("CheckOfbLyapunov: V5 weights the observer error by 1/k_o; k_o[{}] = {}",
+                                                i, pt.gains[ko.offset + i]));
     bool gamma_positive = true;
     double relative = 0;
     const LyapunovPoint lp = EvaluatePoint(robot, L, loop, cloop, pt, Phi_true, &gamma_positive, &relative);
