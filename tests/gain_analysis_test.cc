@@ -262,49 +262,71 @@ TEST(PsfbPuma560Gravity, StableBothWaysAndTracksAtTheFeedforwardTorque) {
   }
 }
 
-// The ur5e's and the panda's shipped gravity scenarios (docs/arms.md), as for
-// the PUMA: stable at the held equilibrium of q_d(0) in continuous time and
-// sampled at 1 kHz (the scenario's forward-Euler step), and the 1 kHz run,
-// started held (initial_state: held_equilibrium) on a desired motion that
-// starts at rest (fourier c), tracks from its first sample: max |e| over the
-// whole run, and over the last 5 s the torque the trajectory requires (the
-// exact feedforward: inverse dynamics of q_d through eq. 1, independent of
-// the controller). The margin on the torque is the 19-bit encoder's
-// quantisation noise that the 1 kHz controller passes on (the continuous
-// runs of docs/arms.md are within 1 %).
-TEST(PsfbArmsGravity, StableBothWaysAndTrackFromTheHeldStartAtTheFeedforwardTorque) {
-  for (const char* path : {"scenarios/psfb_ur5e_gravity_1khz.yaml", "scenarios/psfb_panda_gravity_1khz.yaml"}) {
-    SCOPED_TRACE(path);
-    const ScenarioGains sg = ReadScenarioGains(path);
-    const ClosedLoopPoint rest = RestPoint(*sg.robot, sg.packed, ScenarioRestConfiguration(path));
-    EXPECT_TRUE(LineariseClosedLoop(*sg.robot, rest).stable());
-    EXPECT_TRUE(LineariseSampledData(*sg.robot, rest, 1000, Discretisation::kForwardEuler).stable());
-    const Scenario s = LoadScenario(path);
-    ASSERT_TRUE(s.initial.held_equilibrium);
-    // One run, observed from its first sample (no start transient) and over its last 5 s.
-    struct Both final : SimulationObserver {
-      TailObserver whole, last;
-      Both(double t0, double t1, int n) : whole(t0, n), last(t1 - 5, n) {}
-      void Begin(const std::vector<std::string>& c) override { whole.Begin(c), last.Begin(c); }
-      void Row(const std::vector<double>& v) override { whole.Row(v), last.Row(v); }
-    } obs(s.options.t0, s.options.t_final, sg.robot->dof);
-    const SimulationResult res =
-        Simulate(Plant(*s.robot, s.plant), *s.controller, *s.trajectory, s.initial, s.options, &obs);
-    ASSERT_TRUE(res.ok) << res.message;
-    const Tail& whole = obs.whole.tail;
-    Tail tail = obs.last.tail;
-    tail.u_ff.assign(sg.robot->dof, 0.0);
-    const FlexibleJointFeedforward ff(*s.robot, s.plant);
-    for (double t = s.options.t_final - 5; t <= s.options.t_final; t += 1e-3) {
-      MotorFeedforward<double> m;
-      ff.Evaluate(s.trajectory->At(t), &m);
-      for (int i = 0; i < sg.robot->dof; ++i) tail.u_ff[i] = std::max(tail.u_ff[i], std::abs(m.u_ff[i]));
-    }
-    for (int i = 0; i < sg.robot->dof; ++i) {
-      EXPECT_LT(whole.e[i], 0.03) << "link " << i + 1;  // deg
-      EXPECT_NEAR(tail.u[i], tail.u_ff[i], 0.1 * tail.u_ff[i] + 0.1) << "link " << i + 1;
-    }
+// One run of a shipped gravity scenario, started held (initial_state:
+// held_equilibrium) on a desired motion that starts at rest (fourier c):
+// max |e| over the whole run (no start transient to exclude) and, over its
+// last 5 s, max |u| next to the torque the trajectory requires (the exact
+// feedforward: inverse dynamics of q_d through eq. 1, independent of the
+// controller).
+struct HeldStartRun {
+  Tail whole, last;
+};
+
+HeldStartRun RunFromTheHeldStart(const std::string& path) {
+  const Scenario s = LoadScenario(path);
+  EXPECT_TRUE(s.initial.held_equilibrium);
+  const int n = s.robot->dof;
+  struct Both final : SimulationObserver {
+    TailObserver whole, last;
+    Both(double t0, double t1, int n) : whole(t0, n), last(t1 - 5, n) {}
+    void Begin(const std::vector<std::string>& c) override { whole.Begin(c), last.Begin(c); }
+    void Row(const std::vector<double>& v) override { whole.Row(v), last.Row(v); }
+  } obs(s.options.t0, s.options.t_final, n);
+  const SimulationResult res =
+      Simulate(Plant(*s.robot, s.plant), *s.controller, *s.trajectory, s.initial, s.options, &obs);
+  EXPECT_TRUE(res.ok) << res.message;
+  HeldStartRun run{obs.whole.tail, obs.last.tail};
+  run.last.u_ff.assign(n, 0.0);
+  const FlexibleJointFeedforward ff(*s.robot, s.plant);
+  for (double t = s.options.t_final - 5; t <= s.options.t_final; t += 1e-3) {
+    MotorFeedforward<double> m;
+    ff.Evaluate(s.trajectory->At(t), &m);
+    for (int i = 0; i < n; ++i) run.last.u_ff[i] = std::max(run.last.u_ff[i], std::abs(m.u_ff[i]));
   }
+  return run;
+}
+
+// Stable at the held equilibrium of q_d(0) in continuous time and sampled at
+// 1 kHz (the scenarios' forward-Euler step); then one held-start run that
+// tracks from its first sample at the feedforward torque. The torque margin
+// is the 19-bit encoder's quantisation noise that the 1 kHz controller
+// passes on (the continuous runs of docs/arms.md are within 1 %).
+void ExpectStableAndTrackingAtTheFeedforwardTorque(const std::string& path) {
+  SCOPED_TRACE(path);
+  const ScenarioGains sg = ReadScenarioGains(path);
+  const ClosedLoopPoint rest = RestPoint(*sg.robot, sg.packed, ScenarioRestConfiguration(path), sg.kind);
+  EXPECT_TRUE(LineariseClosedLoop(*sg.robot, rest).stable());
+  EXPECT_TRUE(LineariseSampledData(*sg.robot, rest, 1000, Discretisation::kForwardEuler).stable());
+  const HeldStartRun run = RunFromTheHeldStart(path);
+  for (size_t i = 0; i < run.whole.e.size(); ++i) {
+    EXPECT_LT(run.whole.e[i], 0.03) << "link " << i + 1;  // deg
+    EXPECT_NEAR(run.last.u[i], run.last.u_ff[i], 0.1 * run.last.u_ff[i] + 0.1) << "link " << i + 1;
+  }
+}
+
+// The ur5e's and the panda's shipped PSFB gravity scenarios (docs/arms.md).
+TEST(PsfbArmsGravity, StableBothWaysAndTrackFromTheHeldStartAtTheFeedforwardTorque) {
+  for (const char* path : {"scenarios/psfb_ur5e_gravity_1khz.yaml", "scenarios/psfb_panda_gravity_1khz.yaml"})
+    ExpectStableAndTrackingAtTheFeedforwardTorque(path);
+}
+
+// The OFB on the three arms (docs/arms.md, "OFB with gravity"): link
+// positions only. With the paper's observer gain k_o = K_m (8000 on the
+// PUMA's first joints) no stable set was found; these use k_o of order 1.
+TEST(OfbArmsGravity, StableBothWaysAndTrackFromTheHeldStartAtTheFeedforwardTorque) {
+  for (const char* path : {"scenarios/ofb_puma560_gravity_1khz.yaml", "scenarios/ofb_ur5e_gravity_1khz.yaml",
+                           "scenarios/ofb_panda_gravity_1khz.yaml"})
+    ExpectStableAndTrackingAtTheFeedforwardTorque(path);
 }
 
 }  // namespace

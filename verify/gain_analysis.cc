@@ -255,6 +255,9 @@ ClosedLoopPoint RestPoint(const RobotModel& r, const std::vector<double>& gains,
   const GeneratedControllerInfo& info = r.Controller(kind);
   const int n = r.dof;
   if (static_cast<int>(q_d0.size()) != n) throw std::invalid_argument("RestPoint: q_d0 must have one entry per joint");
+  if (static_cast<int>(gains.size()) != info.num_gains)
+    throw std::invalid_argument("RestPoint: " + std::to_string(gains.size()) + " gains given, the " + kind + " of " +
+                                r.name + " has " + std::to_string(info.num_gains));
   ClosedLoopPoint pt;
   pt.kind = kind;
   pt.gains = gains;
