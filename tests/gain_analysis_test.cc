@@ -6,7 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "runtime/scenario_gains.h"
 #include "runtime/psfb_gains.h"
@@ -327,6 +332,34 @@ TEST(OfbArmsGravity, StableBothWaysAndTrackFromTheHeldStartAtTheFeedforwardTorqu
   for (const char* path : {"scenarios/ofb_puma560_gravity_1khz.yaml", "scenarios/ofb_ur5e_gravity_1khz.yaml",
                            "scenarios/ofb_panda_gravity_1khz.yaml"})
     ExpectStableAndTrackingAtTheFeedforwardTorque(path);
+}
+
+// The adaptive OFB on the arms with a 1 kg payload that its nominal
+// estimates do not contain (scenarios/ofb_*_payload_1khz.yaml): the same run
+// without adaptation (Γ = 0) is left with a steady error of the order of a
+// degree; the adaptation must cut the worst steady error by 5× or more.
+TEST(OfbArmsAdaptation, AnUnknownPayloadsSteadyErrorShrinksWithAdaptation) {
+  for (const char* path : {"scenarios/ofb_puma560_payload_1khz.yaml", "scenarios/ofb_ur5e_payload_1khz.yaml",
+                           "scenarios/ofb_panda_payload_1khz.yaml"}) {
+    SCOPED_TRACE(path);
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string adaptive = text.str();
+    const std::regex gamma("\n    Gamma: [^\n]*\n");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(adaptive, m, gamma));
+    ASSERT_NE(m.str(), "\n    Gamma: 0\n");
+    const std::string fixed = std::regex_replace(adaptive, gamma, "\n    Gamma: 0\n");
+    const Tail with = RunTail(ParseScenario(adaptive, path), 5), without = RunTail(ParseScenario(fixed, path), 5);
+    ASSERT_TRUE(with.ok) << with.message;
+    ASSERT_TRUE(without.ok) << without.message;
+    const double worst_with = *std::max_element(with.e.begin(), with.e.end()),
+                 worst_without = *std::max_element(without.e.begin(), without.e.end());
+    std::printf("%s: worst steady |e| %.3g deg without adaptation, %.3g deg with\n", path, worst_without, worst_with);
+    EXPECT_GT(worst_without, 0.3);  // deg: the payload matters
+    EXPECT_LT(5 * worst_with, worst_without);
+  }
 }
 
 }  // namespace
