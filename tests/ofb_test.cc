@@ -14,9 +14,11 @@
 #include "runtime/psfb_gains.h"
 #include "runtime/robot_model.h"
 #include "runtime/scenario.h"
+#include "runtime/scenario_gains.h"
 #include "runtime/simulator.h"
 #include "tests/tracking_tail.h"
 #include "verify/controller_checks.h"
+#include "verify/gain_analysis.h"
 #include "verify/ofb_lyapunov.h"
 
 namespace rlfj {
@@ -135,6 +137,26 @@ TEST(OfbLyapunov, TheDerivativeOfV5IsTheSumOfTheAnalysisTerms) {
     EXPECT_LT(check.report.checks.at(0).worst, 1e-9);
     std::printf("%s: dV5/dt identity worst %.3e\n", robot, check.report.checks.at(0).worst);
   }
+}
+
+// At the held equilibrium every error signal is rounding (V5 ~ 1e-28 on the
+// ur5e at its scenario's start), and so are V̇5 and its terms, which then agree
+// to a few digits only: such points are counted as at rest and not judged;
+// a point 1e-6 rad away is judged, and holds.
+TEST(OfbLyapunov, PointsAtRestToRoundingAreNotJudged) {
+  const std::string path = "scenarios/ofb_ur5e_gravity_1khz.yaml";
+  const ScenarioGains sg = ReadScenarioGains(path);
+  const ClosedLoopPoint rest = RestPoint(*sg.robot, sg.packed, ScenarioRestConfiguration(path), "ofb");
+  ClosedLoopPoint moved = rest;
+  for (double& q : moved.q) q += 1e-6;
+  const LyapunovCheck check = CheckOfbLyapunov(*sg.robot, {rest, moved});
+  ASSERT_EQ(check.points.size(), 2u);
+  EXPECT_TRUE(check.points[0].at_rest);
+  EXPECT_FALSE(check.points[1].at_rest);
+  const CheckResult& identity = check.report.checks.at(0);
+  EXPECT_EQ(identity.points, 1);
+  EXPECT_TRUE(identity.passed) << FormatLyapunovCheck(check);
+  EXPECT_NE(identity.detail.find("1 point(s) at rest"), std::string::npos) << identity.detail;
 }
 
 // Gains that satisfy (97) with ζ1 and m1 measured at the points: there

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <fmt/core.h>
+#include <limits>
 #include <stdexcept>
 
 #include "core/block_names.h"
@@ -212,6 +213,15 @@ LyapunovPoint EvaluatePoint(const RobotModel& robot, const Layout& L, const Clos
   lp.chi = chi.norm();
   lp.x = std::sqrt(a.eta.squaredNorm() + a.th.squaredNorm() + a.y.squaredNorm());
   lp.m = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a.M).eigenvalues().minCoeff();
+  // The error signals are differences of states of order max(1, |q|, |q_m|, |q_d|):
+  // within kRestUlps of their rounding there is nothing left to compare.
+  double scale = 1;
+  for (const std::vector<double>* v : {&pt.q, &pt.q_m, &pt.jet})
+    for (double s : *v) scale = std::max(scale, std::abs(s));
+  double signal = 0;
+  for (const Eigen::VectorXd* v : {&a.th, &a.y, &a.eta, &a.etaL, &a.etaa, &a.x1t, &a.x2t})
+    signal = std::max(signal, v->lpNorm<Eigen::Infinity>());
+  lp.at_rest = signal < kRestUlps * std::numeric_limits<double>::epsilon() * scale;
   *identity = std::abs(lp.V_dot - lp.V_dot_terms) / std::max({lp.terms_scale, lp.flow_scale, std::abs(lp.V_dot), 1e-300});
   return lp;
 }
@@ -235,9 +245,12 @@ VerifyReport LyapunovReport(const RobotModel& robot, const LyapunovCheck& check,
   const Condition97& c = check.condition;
   VerifyReport rep;
   rep.subject = "Lyapunov function V5 (94) of ofb, " + robot.name;
+  const auto at_rest = std::count_if(check.points.begin(), check.points.end(), [](const LyapunovPoint& lp) { return lp.at_rest; });
   if (identity_check)
-    rep.checks.push_back(Summarise("dV5/dt = terms of the analysis (docs/ofb.md)", "complex-step", identity, 1e-9,
-                                   "relative to the largest term or flow component"));
+    rep.checks.push_back(Summarise(
+        "dV5/dt = terms of the analysis (docs/ofb.md)", "complex-step", identity, 1e-9,
+        "relative to the largest term or flow component" +
+            (at_rest ? fmt::format("; {} point(s) at rest to rounding not judged", at_rest) : std::string())));
   if (c.holds) {
     std::vector<double> excess, increase;
     for (const LyapunovPoint& lp : check.points)
@@ -279,7 +292,7 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
     bool gamma_positive = true;
     double relative = 0;
     const LyapunovPoint lp = EvaluatePoint(robot, L, loop, cloop, pt, Phi_true, &gamma_positive, &relative);
-    identity.push_back(relative);
+    if (!lp.at_rest) identity.push_back(relative);
     if (lp.x > 0) c.zeta1 = std::max(c.zeta1, lp.chi / lp.x);
     c.m1 = std::min(c.m1, lp.m);
     c.gamma_positive = c.gamma_positive && gamma_positive;

@@ -21,7 +21,12 @@ struct LyapunovPoint {
   double z2 = 0;        // ‖z‖², z = (η, Tanh(e), Tanh(e_f), η_L, η_a)
   double chi = 0, x = 0;  // ‖χ‖ of (31') and ‖x‖ = ‖(η, Tanh(e), Tanh(e_f))‖ (27)
   double m = 0;         // λ_min(M(q))
+  // Every error signal (Tanh e, y, η, η_L, η_a, x̃) within kRestUlps ulps of
+  // the states it is a difference of: the closed loop at rest to rounding,
+  // where V5 and its terms are rounding too and the identity is not judged.
+  bool at_rest = false;
 };
+inline constexpr double kRestUlps = 1e4;
 
 // The sufficient condition (97) with ζ1 and m1 estimated on a set of points:
 // ζ1 = max ‖χ‖/‖x‖ (26), m1 = min λ_min(M), k_n1 = (k m1 − 1)/ζ1² from (29)
@@ -43,7 +48,7 @@ struct LyapunovCheck {
 // jet), checks the exact identity V̇5 = (terms of the analysis) at each
 // (residual relative to the larger of the terms and of the flow's components
 // of V̇5, so that stiff gains whose huge components cancel are judged by their
-// rounding), and — when (97) holds for these points — V̇5 ≤ −β‖z‖² with V̇5
+// rounding; points at rest to rounding are counted, not judged), and — when (97) holds for these points — V̇5 ≤ −β‖z‖² with V̇5
 // from the terms (exact by the identity, and free of that cancellation). Points in time order (from
 // a run) also get "V5 non-increasing between consecutive points" when (97)
 // holds and `ordered` is set. `identity` = false skips the complex-step
