@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "core/block_names.h"
 
@@ -25,7 +28,8 @@ bool LastValues(const ExperimentLog& log, const std::string& prefix, int count, 
 
 }  // namespace
 
-AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_params) {
+AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_params,
+                                        const std::vector<double>& known_K_m) {
   const int n = log.dof(), p = num_base_params;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   AdaptiveEstimates a;
@@ -52,9 +56,26 @@ AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_p
   if ((a.has_Phi_v = p > 0 && LastValues(log, block::Phi_v_hat, n * p, &v))) {
     a.Phi_v = Eigen::Map<const Eigen::MatrixXd>(v.data(), p, n);
     a.theta_b.resize(p, n);
-    for (int i = 0; i < n; ++i) a.theta_b.col(i) = (a.has_theta_L ? a.K_m_L[i] : nan) * a.Phi_v.col(i);
+    a.K_m_known = !a.has_theta_L && static_cast<int>(known_K_m.size()) == n;
+    for (int i = 0; i < n; ++i)
+      a.theta_b.col(i) =
+          (a.has_theta_L ? a.K_m_L[i] : a.K_m_known ? known_K_m[static_cast<size_t>(i)] : nan) * a.Phi_v.col(i);
   }
   return a;
+}
+
+std::vector<double> RunFolderKnownKm(const std::string& log_path) {
+  std::ifstream in(std::filesystem::path(log_path).parent_path() / "meta.json");
+  if (!in) return {};
+  const nlohmann::json meta = nlohmann::json::parse(in, nullptr, false);
+  const nlohmann::json::json_pointer at("/controller/gains/K_m");
+  if (meta.is_discarded() || !meta.contains(at) || !meta[at].is_array()) return {};
+  std::vector<double> K_m;
+  for (const auto& v : meta[at]) {
+    if (!v.is_number()) return {};
+    K_m.push_back(v.get<double>());
+  }
+  return K_m;
 }
 
 }  // namespace rlfj::identify

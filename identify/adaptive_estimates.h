@@ -16,8 +16,9 @@ namespace rlfj::identify {
 //         the controller output Phi_v_hat[0..np-1] that `rlfj simulate` logs
 //         (Φ̂_v(0) + Γ (Y_dxᵀ e + w), Remark 2: not a state). Block i gives
 //         its own estimate of θ_b, K̂_mi Φ̂_v,i, with the controller's own
-//         K̂_mi from θ̂_L (NaN without θ̂_L); the n estimates of the same θ_b
-//         are separate and need not agree.
+//         K̂_mi from θ̂_L, or, for a controller that knows K_m (the OFB), that
+//         K_m (NaN without either); the n estimates of the same θ_b are
+//         separate and need not agree.
 struct AdaptiveEstimates {
   double t = 0;  // time of the last line
   bool has_theta_L = false;
@@ -27,13 +28,21 @@ struct AdaptiveEstimates {
   bool has_Phi_v = false;
   Eigen::MatrixXd Phi_v;    // p × n: column i is the block of joint i
   Eigen::MatrixXd theta_b;  // p × n: column i is K̂_mi Φ̂_v,i
+  bool K_m_known = false;   // theta_b from the controller's known K_m, not θ̂_L
 };
 
 // Looks for theta_L_hat[0..3n-1], theta_f_hat[0..3n-1] and
 // Phi_v_hat[0..n·p-1] (or the styles PREFIX1..) in the log's header, p =
 // num_base_params; a block is absent when any of its columns is missing or
-// its last value is not finite.
-AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_params);
+// its last value is not finite. `known_K_m` (n entries; may be empty) is the
+// K_m a controller without θ̂_L used (the OFB's, from the run's meta.json).
+AdaptiveEstimates ReadAdaptiveEstimates(const ExperimentLog& log, int num_base_params,
+                                        const std::vector<double>& known_K_m = {});
+
+// The "K_m" gain block of the controller a run folder's meta.json records
+// (controller.gains, written by rlfj simulate) next to `log_path`; empty when
+// there is no meta.json or it records no K_m.
+std::vector<double> RunFolderKnownKm(const std::string& log_path);
 
 }  // namespace rlfj::identify
 

@@ -229,7 +229,14 @@ std::string MethodSection(const Identification& id) {
 std::string AdaptiveNotes(const ReportInput& in, bool adaptive) {
   const ParameterLayout& l = in.result->layout;
   std::string md;
-  if (adaptive)
+  if (adaptive && in.adaptive.K_m_known)
+    md += fmt::format(
+        "\nAdaptive estimates: the controller's Φ̂_v at t = {:.6g} s (Φ̂_v = K_mx⁻¹ θ_x, eq. 20: block i estimates "
+        "θ_b/K_mi), mapped back with the K_m the controller knows (the run's meta.json, controller.gains.K_m; the "
+        "OFB has no θ̂_L). The update law only drives the tracking error to zero; the estimates converge to the "
+        "truth only under persistent excitation of their regressors.\n",
+        in.adaptive.t);
+  else if (adaptive)
     md += fmt::format(
         "\nAdaptive estimates: the PSFB controller's values at t = {:.6g} s, mapped back (θ̂_L = (J, B, K_m) "
         "directly; θ̂_f = (B/J, K_m/J, 1/J): J = 1/θ̂_f3, B = θ̂_f1/θ̂_f3, K_m = θ̂_f2/θ̂_f3; Φ̂_v = K_mx⁻¹ θ_x "
@@ -260,7 +267,8 @@ std::string ParameterSection(const ReportInput& in) {
   const int phi_blocks = in.adaptive.has_Phi_v ? l.dof : 0;
   md += "| parameter | in θ | identified | σ | reference | error |";
   if (in.idim) md += " IDIM-LS |";
-  for (int i = 0; i < phi_blocks; ++i) md += fmt::format(" adaptive K̂_m{0} Φ̂_v,{0} | error |", i + 1);
+  const char* K_m = in.adaptive.K_m_known ? "K_m" : "K̂_m";  // known (the OFB's) or estimated (θ̂_L)
+  for (int i = 0; i < phi_blocks; ++i) md += fmt::format(" adaptive {0}{1} Φ̂_v,{1} | error |", K_m, i + 1);
   if (in.adaptive.has_theta_L) md += " adaptive θ̂_L | error |";
   if (in.adaptive.has_theta_f) md += " adaptive θ̂_f | error |";
   md += "\n|---|---|---|---|---|---|";

@@ -11,7 +11,7 @@ IdentifyOutcome RunIdentification(const RobotModel& robot, const IdentifyRequest
   if (request.output_error) out.oe = RefineOutputError(robot, out.log, out.signals, out.idim, request.oe);
   std::optional<ReferenceValues> run = RunFolderReference(robot, request.log);
   out.reference = run ? std::move(*run) : DescriptionReference(robot);
-  out.adaptive = ReadAdaptiveEstimates(out.log, robot.num_base_params);
+  out.adaptive = ReadAdaptiveEstimates(out.log, robot.num_base_params, RunFolderKnownKm(request.log));
   return out;
 }
 

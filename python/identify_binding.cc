@@ -93,7 +93,7 @@ py::dict Identify(const py::object& log_arg, const py::object& robot_arg, const 
     if (method == "output-error") in.idim = &idim;
     in.reference = RunFolderReference(robot, log_path);
     if (!in.reference) in.reference = DescriptionReference(robot);
-    in.adaptive = ReadAdaptiveEstimates(log, robot.num_base_params);
+    in.adaptive = ReadAdaptiveEstimates(log, robot.num_base_params, RunFolderKnownKm(log_path));
     in.command = "rlfj.identify('" + log_path + "', '" + robot.name + "', method='" + method_arg + "')";
     report = ReportJson(in);
     if (!out_dir.empty()) WriteReport(out_dir, in, force);

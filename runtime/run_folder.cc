@@ -15,6 +15,7 @@
 #include "core/input_error.h"
 #include "core/output_folder.h"
 #include "runtime/csv_log.h"
+#include "runtime/generated_controller.h"
 #include "runtime/plots.h"
 
 namespace rlfj {
@@ -90,6 +91,18 @@ json OptionsJson(const SimulationOptions& o) {
     j["torque_limit"] = o.torque_limit;
   }
   return j;
+}
+
+// The generated controller's gains as it runs them, defaults included (the
+// OFB's known J, B, K_m and k_o, the PSFB's bounds), by block; {} for others.
+json ControllerGainsJson(const Controller& c) {
+  const auto* generated = dynamic_cast<const GeneratedController*>(&c);
+  json gains = json::object();
+  if (!generated) return gains;
+  for (const BlockInfo& b : generated->info().gain_blocks)
+    gains[b.name] = std::vector<double>(generated->gains().begin() + b.offset,
+                                        generated->gains().begin() + b.offset + b.size());
+  return gains;
 }
 
 json PlantJson(const Scenario& s) {
@@ -284,7 +297,8 @@ RunOutcome RunScenario(const Scenario& s, const std::string& run_dir, const RunO
                {"robot", {{"name", s.robot->name}, {"dof", s.robot->dof}, {"source_hash", s.robot->source_hash}}},
                {"controller", {{"name", s.controller_name},
                  {"states", s.controller->state_names()},
-                 {"outputs", s.controller->output_names()}}},
+                 {"outputs", s.controller->output_names()},
+                 {"gains", ControllerGainsJson(*s.controller)}}},
                {"trajectory", {{"type", s.trajectory_type}, {"description", s.trajectory->description()}}},
                {"options", OptionsJson(o)},
                {"plant", PlantJson(s)},

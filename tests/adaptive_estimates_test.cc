@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include "excitation_logs.h"
 #include "runtime/psfb_gains.h"
@@ -11,6 +14,8 @@
 
 namespace rlfj::identify {
 namespace {
+
+namespace fs = std::filesystem;
 
 // A two-joint log header with the generated state names and the estimates
 // at their true values (runtime/psfb_gains.h's layout) in the last row.
@@ -127,6 +132,37 @@ TEST(AdaptiveEstimates, ThetaBFromPhiVUsesEachBlocksOwnKmEstimate) {
   EXPECT_FALSE(b.has_theta_L);
   EXPECT_TRUE(std::isnan(b.theta_b(0, 0)));
   EXPECT_EQ(b.Phi_v(1, 1), 4);
+  EXPECT_FALSE(b.K_m_known);
+  // A controller that knows K_m (the OFB): block i scaled by its K_mi; θ̂_L,
+  // when the log has it, still wins; a K_m of the wrong size is ignored.
+  const AdaptiveEstimates c = ReadAdaptiveEstimates(with_phi(LogWithEstimates({}, {})), 2, {100, 7});
+  ASSERT_TRUE(c.K_m_known);
+  EXPECT_EQ(c.theta_b(0, 0), 100);  // 100 × Φ̂_v[0] = 1
+  EXPECT_EQ(c.theta_b(1, 1), 28);   // 7 × Φ̂_v[3] = 4
+  const AdaptiveEstimates d = ReadAdaptiveEstimates(log, 2, {100, 7});
+  EXPECT_FALSE(d.K_m_known);
+  EXPECT_EQ(d.theta_b(0, 1), 60);
+  EXPECT_FALSE(ReadAdaptiveEstimates(with_phi(LogWithEstimates({}, {})), 2, {100}).K_m_known);
+}
+
+// rlfj simulate records the generated controller's gains, defaults included,
+// in meta.json; RunFolderKnownKm reads the K_m block back.
+TEST(AdaptiveEstimates, KnownKmComesFromTheRunFoldersControllerGains) {
+  const fs::path dir = fs::temp_directory_path() / "rlfj_known_km";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream meta(dir / "meta.json");
+    meta << R"({"controller": {"name": "ofb", "gains": {"k_o": [1, 2], "K_m": [150, 18]}}})";
+  }
+  EXPECT_EQ(RunFolderKnownKm((dir / "log.csv").string()), (std::vector<double>{150, 18}));
+  {
+    std::ofstream meta(dir / "meta.json");
+    meta << R"({"controller": {"name": "rigid_pd", "gains": {}}})";
+  }
+  EXPECT_TRUE(RunFolderKnownKm((dir / "log.csv").string()).empty());
+  EXPECT_TRUE(RunFolderKnownKm((dir / "nowhere" / "log.csv").string()).empty());
+  fs::remove_all(dir);
 }
 
 }  // namespace
