@@ -245,7 +245,8 @@ VerifyReport LyapunovReport(const RobotModel& robot, const LyapunovCheck& check,
   const Condition97& c = check.condition;
   VerifyReport rep;
   rep.subject = "Lyapunov function V5 (94) of ofb, " + robot.name;
-  const auto at_rest = std::count_if(check.points.begin(), check.points.end(), [](const LyapunovPoint& lp) { return lp.at_rest; });
+  const auto at_rest =
+      std::count_if(check.points.begin(), check.points.end(), [](const LyapunovPoint& lp) { return lp.at_rest; });
   if (identity_check)
     rep.checks.push_back(Summarise(
         "dV5/dt = terms of the analysis (docs/ofb.md)", "complex-step", identity, 1e-9,
@@ -287,8 +288,8 @@ LyapunovCheck CheckOfbLyapunov(const RobotModel& robot, const std::vector<Closed
     const BlockInfo& ko = L.G(block::k_o);
     for (int i = 0; i < ko.size(); ++i)
       if (!(pt.gains[ko.offset + i] > 0))
-        throw std::invalid_argument(fmt::format("CheckOfbLyapunov: V5 weights the observer error by 1/k_o; k_o[{}] = {}",
-                                                i, pt.gains[ko.offset + i]));
+        throw std::invalid_argument(fmt::format(
+            "CheckOfbLyapunov: V5 weights the observer error by 1/k_o; k_o[{}] = {}", i, pt.gains[ko.offset + i]));
     bool gamma_positive = true;
     double relative = 0;
     const LyapunovPoint lp = EvaluatePoint(robot, L, loop, cloop, pt, Phi_true, &gamma_positive, &relative);

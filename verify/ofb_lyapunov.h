@@ -48,7 +48,8 @@ struct LyapunovCheck {
 // jet), checks the exact identity V̇5 = (terms of the analysis) at each
 // (residual relative to the larger of the terms and of the flow's components
 // of V̇5, so that stiff gains whose huge components cancel are judged by their
-// rounding; points at rest to rounding are counted, not judged), and — when (97) holds for these points — V̇5 ≤ −β‖z‖² with V̇5
+// rounding; points at rest to rounding are counted, not judged), and — when
+// (97) holds for these points — V̇5 ≤ −β‖z‖² with V̇5
 // from the terms (exact by the identity, and free of that cancellation). Points in time order (from
 // a run) also get "V5 non-increasing between consecutive points" when (97)
 // holds and `ordered` is set. `identity` = false skips the complex-step
