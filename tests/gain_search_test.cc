@@ -23,6 +23,7 @@
 #include "sweep/gain_search.h"
 #include "sweep/latin_hypercube.h"
 #include "sweep/sweep_summary.h"
+#include "tests/mpirun_command.h"
 
 namespace rlfj {
 namespace {
@@ -268,9 +269,8 @@ TEST(GainSearch, ShardsAndMpiRanksGiveTheSameFiles) {
 
   std::vector<std::string> engines = {"shards"};
 #ifdef RLFJ_HAVE_MPI
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe " +
-                          std::string(RLFJ_EXE) + " sweep " + spec_file.string() + " -o " + (root / "mpi").string() +
-                          " --threads 1 --no-plots >" + (root / "mpi.log").string() + " 2>&1";
+  const std::string cmd = MpirunTwoRanks() + std::string(RLFJ_EXE) + " sweep " + spec_file.string() + " -o " +
+                          (root / "mpi").string() + " --threads 1 --no-plots >" + (root / "mpi.log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << Read(root / "mpi.log");
   EXPECT_TRUE(fs::exists(root / "mpi" / "stage-0" / "shards" / "mpi-r1-t0.csv"));
   engines.push_back("mpi");

@@ -31,6 +31,7 @@
 #include "sweep/sweep_spec.h"
 #include "sweep/sweep_summary.h"
 #include "sweep/sweep_task.h"
+#include "tests/mpirun_command.h"
 
 extern char** environ;
 
@@ -319,10 +320,7 @@ TEST_F(SweepTest, SameResultsFromThreadsShardsMpiAndAfterAKill) {
 
 #ifdef RLFJ_HAVE_MPI
   // 2 MPI ranks, one thread each.
-  ASSERT_EQ(Run("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe " +
-                    Sweep(spec + " -o " + (dir_ / "mpi").string() + " --threads 1"),
-                &out),
-            0)
+  ASSERT_EQ(Run(MpirunTwoRanks() + Sweep(spec + " -o " + (dir_ / "mpi").string() + " --threads 1"), &out), 0)
       << out;
   EXPECT_NE(out.find("on 1 thread x 2 ranks"), std::string::npos) << out;
   EXPECT_EQ(Read(dir_ / "mpi" / "results.csv"), reference);
