@@ -65,14 +65,20 @@ class Renderer {
  public:
   explicit Renderer(CodegenResult& r) : r_(r) {}
 
-  void Emit(std::ostringstream& h, Json& meta_functions, const Dag& dag, const EmitFunction& f) {
-    EmitStats st;
-    h << EmitCpp(dag, f, &st) << "\n";
-    size_t outputs = 0;
-    for (const auto& o : f.outputs) outputs += o.values.size();
-    r_.functions.push_back({f.name, outputs, st.temporaries, st.flops});
-    meta_functions.push_back({{"name", f.name}, {"args", f.args}, {"outputs", outputs},
-                              {"temporaries", st.temporaries}, {"flops", st.flops}});
+  // The functions of one header, emitted together (EmitCppGroup).
+  void Emit(std::ostringstream& h, Json& meta_functions, const Dag& dag, const std::vector<EmitFunction>& fns) {
+    std::vector<EmitStats> stats;
+    const std::vector<std::string> texts = EmitCppGroup(dag, fns, &stats);
+    for (size_t k = 0; k < fns.size(); ++k) {
+      const EmitFunction& f = fns[k];
+      const EmitStats& st = stats[k];
+      h << texts[k] << "\n";
+      size_t outputs = 0;
+      for (const auto& o : f.outputs) outputs += o.values.size();
+      r_.functions.push_back({f.name, outputs, st.temporaries, st.flops});
+      meta_functions.push_back({{"name", f.name}, {"args", f.args}, {"outputs", outputs},
+                                {"temporaries", st.temporaries}, {"flops", st.flops}});
+    }
   }
 
  private:
@@ -148,7 +154,7 @@ std::string RenderModel(const PlantDescription& d, SymbolicModel& m, const std::
   h << "inline constexpr double kJ_bar = " << DoubleLiteral(d.actuators.J_bar) << ";\n";
   h << "inline constexpr double kK_m_bar = " << DoubleLiteral(d.actuators.K_m_bar) << ";\n\n";
   Json functions = Json::array();
-  for (const auto& f : fns) out.Emit(h, functions, m.dag, f);
+  out.Emit(h, functions, m.dag, fns);
   h << "// The printed V_m of the description, or nullptr when it has none.\n";
   h << "template <typename Scalar>\n";
   h << "inline constexpr void (*kPrintedCoriolisMatrix)(const Scalar*, const Scalar*, const Scalar*, Scalar*) = "
@@ -250,7 +256,7 @@ std::string RenderController(const PlantDescription& d, const ControllerDerivati
        "bool InOpenUnitInterval(const Jet& v) { return InOpenUnitInterval(v.a); }  // ceres::Jet\n"
        "}  // namespace detail\n\n";
   Json functions = Json::array();
-  for (const auto& f : fns) out.Emit(h, functions, dag, f);
+  out.Emit(h, functions, dag, fns);
   h << "}  // namespace " << ns << "\n";
   meta[kind.name] = {{"states", states}, {"gains", gains}, {"intermediates", inters}, {"functions", functions}};
   return h.str();

@@ -47,6 +47,14 @@ struct EmitStats {
 // returned (the plain one on a tie).
 std::string EmitCpp(const Dag& dag, const EmitFunction& f, EmitStats* stats);
 
+// The functions of one header from one canonical graph, with partial sums,
+// products and reciprocals shared across all of them: what two functions both
+// compute (u in a controller's `derivative` and `intermediates`, M in
+// `mass_matrix` and `evaluate_all`) is computed by the same operations, so
+// the two agree to the last bit. One text and one EmitStats per function.
+std::vector<std::string> EmitCppGroup(const Dag& dag, const std::vector<EmitFunction>& group,
+                                      std::vector<EmitStats>* stats);
+
 // Formats a double so that it reads back exactly and always looks like a
 // floating-point literal ("2.0", "0.10000000000000001").
 std::string DoubleLiteral(double v);

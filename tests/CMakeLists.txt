@@ -26,6 +26,7 @@ rlfj_add_test(codegen_determinism_test SOURCES codegen_determinism_test.cc LIBS 
 rlfj_add_test(zero_test_test SOURCES zero_test_test.cc LIBS rlfj_codegen)
 find_package(Ceres REQUIRED)
 rlfj_add_test(emitter_test SOURCES emitter_test.cc LIBS rlfj_codegen rlfj_runtime Ceres::ceres)
+rlfj_add_test(emitter_text_test SOURCES emitter_text_test.cc LIBS rlfj_codegen)
 rlfj_add_test(psfb_test SOURCES psfb_test.cc LIBS rlfj_codegen rlfj_runtime rlfj_verify)
 rlfj_add_test(ofb_test SOURCES ofb_test.cc LIBS rlfj_codegen rlfj_runtime rlfj_sim rlfj_verify)
 rlfj_add_test(eval_command_test SOURCES eval_command_test.cc LIBS rlfj_runtime)

@@ -83,6 +83,38 @@ TEST(Emitter, TakesFactorsCommonToEveryTermOutOfASum) {
   EXPECT_EQ(st.flops, 8u) << s;
 }
 
+EmitStats EmitOutputs(const std::vector<ex>& outputs, const std::vector<symbol>& syms, std::string* text) {
+  Dag dag;
+  EmitFunction f{"f", "test", {"x", "out"}, {}, {{"out", {}}}, {}};
+  for (const ex& e : outputs) f.outputs[0].values.push_back(dag.Add(e));
+  for (size_t i = 0; i < syms.size(); ++i) f.inputs.emplace_back(syms[i], "x[" + std::to_string(i) + "]");
+  EmitStats st;
+  *text = EmitCpp(dag, f, &st);
+  return st;
+}
+
+TEST(Emitter, SharesPartialProductsAcrossOutputs) {
+  // a·b·c, a·b·d, a·b·e: a·b once (1) and one product per output (3), not 2 each.
+  symbol a("a"), b("b"), c("c"), d("d"), e("e");
+  std::string s;
+  EXPECT_EQ(EmitOutputs({a * b * c, a * b * d, a * b * e}, {a, b, c, d, e}, &s).flops, 4u) << s;
+  // a²·c and a²·d share a·a.
+  EXPECT_EQ(EmitOutputs({a * a * c, a * a * d}, {a, c, d}, &s).flops, 3u) << s;
+  // One occurrence gives nothing to share: a·b·c alone is 2 products.
+  EXPECT_EQ(EmitOutputs({a * b * c}, {a, b, c}, &s).flops, 2u) << s;
+}
+
+TEST(Emitter, SharesPartialSumsAcrossOutputs) {
+  // a − b + c, a − b + d, and −a + b + e = e − (a − b): a − b once (1), one
+  // sum per output (3).
+  symbol a("a"), b("b"), c("c"), d("d"), e("e");
+  std::string s;
+  EXPECT_EQ(EmitOutputs({a - b + c, a - b + d, -a + b + e}, {a, b, c, d, e}, &s).flops, 4u) << s;
+  // a + 3b appears twice, once scaled by 2: a + 3b costs 2, 2a + 6b + c is
+  // then 2·(a + 3b) + c (2), a + 3b + d one sum (1).
+  EXPECT_EQ(EmitOutputs({2 * a + 6 * b + c, a + 3 * b + d}, {a, b, c, d}, &s).flops, 5u) << s;
+}
+
 TEST(Emitter, DoubleLiteralsRoundTrip) {
   for (double v : {0.1, 1.0 / 3.0, -2.5, 150.0, 1e-300, 6.02214076e23}) {
     const std::string s = DoubleLiteral(v);

@@ -49,11 +49,9 @@ RLFJ_GENERATED_NOINLINE void coriolis_matrix(const Scalar* q, const Scalar* qd, 
   (void)qd;
   (void)theta;
   const Scalar t0 = sin(q[1]);
-  const Scalar t1 = qd[1]*theta[2]*t0;
-  V_m[0] = -t1;
-  const Scalar t2 = qd[0]*theta[2]*t0;
-  V_m[1] = -(t2 + t1);
-  V_m[2] = t2;
+  V_m[0] = -(theta[2]*(qd[1]*t0));
+  V_m[1] = -(theta[2]*(t0*(qd[0] + qd[1])));
+  V_m[2] = theta[2]*(qd[0]*t0);
   V_m[3] = Scalar(0.0);
 }
 
@@ -74,8 +72,8 @@ RLFJ_GENERATED_NOINLINE void coriolis_gravity(const Scalar* q, const Scalar* qd,
   (void)qd;
   (void)theta;
   const Scalar t0 = sin(q[1]);
-  h[0] = -(qd[1]*theta[2]*t0*(qd[0] + (qd[0] + qd[1])));
-  h[1] = qd[0]*qd[0]*theta[2]*t0;
+  h[0] = -((qd[0] + (qd[0] + qd[1]))*(theta[2]*(qd[1]*t0)));
+  h[1] = theta[2]*(qd[0]*(qd[0]*t0));
 }
 
 // F_d q̇.
@@ -99,8 +97,8 @@ RLFJ_GENERATED_NOINLINE void inverse_dynamics(const Scalar* q, const Scalar* qd,
   const Scalar t0 = theta[2]*cos(q[1]);
   const Scalar t1 = theta[1] + t0;
   const Scalar t2 = sin(q[1]);
-  tau[0] = (qdd[0]*(theta[0] + 2.0*t0)) + (qdd[1]*t1) - (qd[1]*theta[2]*t2*(qd[0] + (qd[0] + qd[1]))) + (qd[0]*theta[3]);
-  tau[1] = (qdd[0]*t1) + (qd[0]*qd[0]*theta[2]*t2) + (qdd[1]*theta[1]) + (qd[1]*theta[4]);
+  tau[0] = (qdd[0]*(theta[0] + 2.0*t0)) + (qdd[1]*t1) - ((qd[0] + (qd[0] + qd[1]))*(theta[2]*(qd[1]*t2))) + (qd[0]*theta[3]);
+  tau[1] = (qdd[0]*t1) + (theta[2]*(qd[0]*(qd[0]*t2))) + (qdd[1]*theta[1]) + (qd[1]*theta[4]);
 }
 
 // Y(q, q̇, q̈), row-major n×p_b: Y θ_b = M q̈ + V_m q̇ + G + F_d q̇ (eq. 4).
@@ -116,12 +114,12 @@ RLFJ_GENERATED_NOINLINE void regressor(const Scalar* q, const Scalar* qd, const 
   const Scalar t0 = cos(q[1]);
   const Scalar t1 = qdd[0]*t0;
   const Scalar t2 = sin(q[1]);
-  Y[2] = 2.0*t1 + (qdd[1]*t0) - (qd[1]*t2*(qd[0] + (qd[0] + qd[1])));
+  Y[2] = 2.0*t1 + (qdd[1]*t0) - ((qd[0] + (qd[0] + qd[1]))*(qd[1]*t2));
   Y[3] = qd[0];
   Y[4] = Scalar(0.0);
   Y[5] = Scalar(0.0);
   Y[6] = qdd[0] + qdd[1];
-  Y[7] = (qd[0]*qd[0]*t2) + t1;
+  Y[7] = (qd[0]*(qd[0]*t2)) + t1;
   Y[8] = Scalar(0.0);
   Y[9] = qd[1];
 }
@@ -139,18 +137,19 @@ RLFJ_GENERATED_NOINLINE void regressor_dot(const Scalar* q, const Scalar* qd, co
   Y_dot[1] = q3d[1];
   const Scalar t0 = cos(q[1]);
   const Scalar t1 = q3d[0]*t0;
-  const Scalar t2 = qd[1]*qd[1]*t0;
+  const Scalar t2 = qd[1]*t0;
   const Scalar t3 = sin(q[1]);
-  const Scalar t4 = qdd[0]*t3;
-  const Scalar t5 = qd[0]*qd[1]*t0;
-  const Scalar t6 = qdd[1]*t3;
-  const Scalar t7 = qd[1]*qdd[0]*t3;
-  Y_dot[2] = 2.0*t1 - (qd[1]*(t2 + t4 + t5 + t6)) - (qdd[1]*t3*(qd[0] + qd[1])) - (qd[0]*(t2 + t6)) - 3.0*t7 + (q3d[1]*t0) - (qd[1]*qdd[1]*t3);
+  const Scalar t4 = (qd[1]*t2) + (qdd[1]*t3);
+  const Scalar t5 = qdd[0]*t3;
+  const Scalar t6 = t5 + (qd[0]*t2);
+  const Scalar t7 = qd[1]*t3;
+  const Scalar t8 = qdd[0]*t7;
+  Y_dot[2] = 2.0*t1 - (qd[1]*(t4 + t6)) - (qdd[1]*(t3*(qd[0] + qd[1]))) - (qd[0]*t4) - 3.0*t8 + (q3d[1]*t0) - (qdd[1]*t7);
   Y_dot[3] = qdd[0];
   Y_dot[4] = Scalar(0.0);
   Y_dot[5] = Scalar(0.0);
   Y_dot[6] = q3d[0] + q3d[1];
-  Y_dot[7] = t1 + (qd[0]*((t4 + t5) + t4)) - t7;
+  Y_dot[7] = t1 + (qd[0]*(t6 + t5)) - t8;
   Y_dot[8] = Scalar(0.0);
   Y_dot[9] = qdd[1];
 }
@@ -168,29 +167,24 @@ RLFJ_GENERATED_NOINLINE void regressor_ddot(const Scalar* q, const Scalar* qd, c
   Y_ddot[0] = q4d[0];
   Y_ddot[1] = q4d[1];
   const Scalar t0 = cos(q[1]);
-  const Scalar t1 = q4d[0]*t0;
-  const Scalar t2 = qd[1]*qd[1]*t0;
-  const Scalar t3 = sin(q[1]);
-  const Scalar t4 = qdd[0]*t3;
-  const Scalar t5 = qd[0]*qd[1]*t0;
-  const Scalar t6 = qdd[1]*t3;
-  const Scalar t7 = t2 + t6;
-  const Scalar t8 = qdd[0]*t7;
-  const Scalar t9 = q3d[0]*t3;
-  const Scalar t10 = qd[1]*qdd[1]*t0;
-  const Scalar t11 = qd[1]*qdd[0]*t0;
-  const Scalar t12 = (qd[1]*qd[1]*t3) - (qdd[1]*t0);
-  const Scalar t13 = qd[1]*t12;
-  const Scalar t14 = qd[0]*t12;
-  const Scalar t15 = q3d[1]*t3;
-  const Scalar t16 = q3d[0]*qd[1]*t3;
-  const Scalar t17 = (q4d[1]*t0) + 2.0*(t1 - ((qdd[1]*(t2 + t4 + t5 + t6)) + t8) - (q3d[1]*qd[1]*t3) - t8) - (qdd[1]*t7) - (qd[1]*(t9 + 2.0*(t10 + t11) - t13 - t14 + t15)) - 5.0*t16 - (qd[0]*(2.0*t10 - t13 + t15)) - (q3d[1]*((qd[1]*t3) + (qd[0]*t3)));
-  Y_ddot[2] = t17;
+  const Scalar t1 = qd[1]*t0;
+  const Scalar t2 = sin(q[1]);
+  const Scalar t3 = (qd[1]*t1) + (qdd[1]*t2);
+  const Scalar t4 = (qdd[0]*t2) + (qd[0]*t1);
+  const Scalar t5 = qdd[0]*t3;
+  const Scalar t6 = (q4d[0]*t0) - t5;
+  const Scalar t7 = qd[1]*t2;
+  const Scalar t8 = (qd[1]*t7) - (qdd[1]*t0);
+  const Scalar t9 = (q3d[0]*t2) - (qd[0]*t8);
+  const Scalar t10 = (qd[1]*t8) - (q3d[1]*t2);
+  const Scalar t11 = q3d[0]*t7;
+  const Scalar t12 = (q4d[1]*t0) + 2.0*(-((qdd[1]*(t3 + t4)) + t5) + t6 - (q3d[1]*t7)) - (qdd[1]*t3) - (qd[1]*(2.0*((qdd[0] + qdd[1])*t1) + t9 - t10)) - 5.0*t11 - (q3d[1]*(t2*(qd[0] + qd[1]))) - (qd[0]*(2.0*(qdd[1]*t1) - t10));
+  Y_ddot[2] = t12;
   Y_ddot[3] = q3d[0];
   Y_ddot[4] = Scalar(0.0);
   Y_ddot[5] = Scalar(0.0);
   Y_ddot[6] = q4d[0] + q4d[1];
-  Y_ddot[7] = t1 + (qd[0]*(t9 - t14 + 2.0*t11)) + 2.0*((qdd[0]*(t4 + t5)) - t16) - t8 + (q3d[0]*qd[0]*t3);
+  Y_ddot[7] = (qd[0]*(t9 + 2.0*(qdd[0]*t1))) + t6 + 2.0*((qdd[0]*t4) - t11) + (q3d[0]*(qd[0]*t2));
   Y_ddot[8] = Scalar(0.0);
   Y_ddot[9] = q3d[1];
 }
@@ -221,8 +215,8 @@ RLFJ_GENERATED_NOINLINE void evaluate_all(const Scalar* q, const Scalar* qd, con
   M[2] = t1;
   M[3] = theta[1];
   const Scalar t2 = sin(q[1]);
-  h[0] = -(qd[1]*theta[2]*t2*(qd[0] + (qd[0] + qd[1])));
-  h[1] = qd[0]*qd[0]*theta[2]*t2;
+  h[0] = -((qd[0] + (qd[0] + qd[1]))*(theta[2]*(qd[1]*t2)));
+  h[1] = theta[2]*(qd[0]*(qd[0]*t2));
   f[0] = qd[0]*theta[3];
   f[1] = qd[1]*theta[4];
 }

@@ -49,10 +49,11 @@ RLFJ_GENERATED_NOINLINE void coriolis_matrix(const Scalar* q, const Scalar* qd, 
   (void)qd;
   (void)theta;
   const Scalar t0 = sin(q[1]);
-  V_m[0] = -0.5*(qd[1]*theta[2]*t0);
-  const Scalar t1 = qd[0]*theta[2]*t0;
-  V_m[1] = -(0.5*t1 + (qd[1]*theta[3]*t0));
-  V_m[2] = 0.5*t1;
+  const Scalar t1 = qd[1]*t0;
+  V_m[0] = -0.5*(theta[2]*t1);
+  const Scalar t2 = theta[2]*(qd[0]*t0);
+  V_m[1] = -(0.5*t2 + (theta[3]*t1));
+  V_m[2] = 0.5*t2;
   V_m[3] = Scalar(0.0);
 }
 
@@ -72,10 +73,10 @@ RLFJ_GENERATED_NOINLINE void coriolis_gravity(const Scalar* q, const Scalar* qd,
   (void)q;
   (void)qd;
   (void)theta;
-  const Scalar t0 = qd[0]*theta[2];
-  const Scalar t1 = sin(q[1]);
-  h[0] = -(qd[1]*((0.5*t0 + (qd[1]*theta[3])) + 0.5*t0)*t1);
-  h[1] = 0.5*(qd[0]*qd[0]*theta[2]*t1);
+  const Scalar t0 = sin(q[1]);
+  const Scalar t1 = theta[2]*(qd[0]*t0);
+  h[0] = -((qd[1]*(0.5*t1 + (theta[3]*(qd[1]*t0)))) + 0.5*(qd[1]*t1));
+  h[1] = 0.5*(qd[0]*t1);
 }
 
 // F_d q̇.
@@ -96,12 +97,12 @@ RLFJ_GENERATED_NOINLINE void inverse_dynamics(const Scalar* q, const Scalar* qd,
   (void)qd;
   (void)qdd;
   (void)theta;
-  const Scalar t0 = qd[0]*theta[2];
+  const Scalar t0 = cos(q[1]);
   const Scalar t1 = sin(q[1]);
-  const Scalar t2 = cos(q[1]);
-  const Scalar t3 = theta[1] + (theta[3]*t2);
-  tau[0] = -((qd[1]*((0.5*t0 + (qd[1]*theta[3])) + 0.5*t0)*t1) - (qdd[0]*(theta[0] + (theta[2]*t2))) - (qd[0]*theta[4]) - (qdd[1]*t3));
-  tau[1] = 0.5*(qd[0]*qd[0]*theta[2]*t1) + (qdd[1]*theta[1]) + (qdd[0]*t3) + (qd[1]*theta[5]);
+  const Scalar t2 = theta[2]*(qd[0]*t1);
+  const Scalar t3 = theta[1] + (theta[3]*t0);
+  tau[0] = -(-(qdd[0]*(theta[0] + (theta[2]*t0))) + ((qd[1]*(0.5*t2 + (theta[3]*(qd[1]*t1)))) + 0.5*(qd[1]*t2)) - (qd[0]*theta[4]) - (qdd[1]*t3));
+  tau[1] = 0.5*(qd[0]*t2) + (qdd[1]*theta[1]) + (qdd[0]*t3) + (qd[1]*theta[5]);
 }
 
 // Y(q, q̇, q̈), row-major n×p_b: Y θ_b = M q̈ + V_m q̇ + G + F_d q̇ (eq. 4).
@@ -117,13 +118,14 @@ RLFJ_GENERATED_NOINLINE void regressor(const Scalar* q, const Scalar* qd, const 
   const Scalar t0 = cos(q[1]);
   const Scalar t1 = qdd[0]*t0;
   const Scalar t2 = sin(q[1]);
-  Y[2] = t1 - (qd[0]*qd[1]*t2);
-  Y[3] = -((qd[1]*qd[1]*t2) - (qdd[1]*t0));
+  const Scalar t3 = qd[0]*t2;
+  Y[2] = t1 - (qd[1]*t3);
+  Y[3] = -((qd[1]*(qd[1]*t2)) - (qdd[1]*t0));
   Y[4] = qd[0];
   Y[5] = Scalar(0.0);
   Y[6] = Scalar(0.0);
   Y[7] = qdd[0] + qdd[1];
-  Y[8] = 0.5*(qd[0]*qd[0]*t2);
+  Y[8] = 0.5*(qd[0]*t3);
   Y[9] = t1;
   Y[10] = Scalar(0.0);
   Y[11] = qd[1];
@@ -143,19 +145,20 @@ RLFJ_GENERATED_NOINLINE void regressor_dot(const Scalar* q, const Scalar* qd, co
   const Scalar t0 = cos(q[1]);
   const Scalar t1 = q3d[0]*t0;
   const Scalar t2 = sin(q[1]);
-  const Scalar t3 = qdd[1]*t2;
-  const Scalar t4 = (qd[1]*qd[1]*t0) + t3;
-  const Scalar t5 = qdd[0]*t2;
-  const Scalar t6 = t5 + (qd[0]*qd[1]*t0);
-  const Scalar t7 = qd[1]*qdd[0]*t2;
-  Y_dot[2] = t1 - 0.5*((qd[0]*qdd[1]*t2) + (qd[0]*t4) + (qd[1]*t6)) - 1.5*t7;
-  Y_dot[3] = -((qd[1]*(t4 + t3)) - (q3d[1]*t0) + (qd[1]*qdd[1]*t2));
+  const Scalar t3 = qd[0]*t2;
+  const Scalar t4 = qd[1]*t0;
+  const Scalar t5 = (qd[1]*t4) + (qdd[1]*t2);
+  const Scalar t6 = (qdd[0]*t2) + (qd[0]*t4);
+  const Scalar t7 = qd[1]*t2;
+  const Scalar t8 = qdd[0]*t7;
+  Y_dot[2] = t1 - 0.5*((qdd[1]*t3) + (qd[0]*t5) + (qd[1]*t6)) - 1.5*t8;
+  Y_dot[3] = -((qd[1]*t5) - (q3d[1]*t0) + 2.0*(qdd[1]*t7));
   Y_dot[4] = qdd[0];
   Y_dot[5] = Scalar(0.0);
   Y_dot[6] = Scalar(0.0);
   Y_dot[7] = q3d[0] + q3d[1];
-  Y_dot[8] = 0.5*(qd[0]*(t6 + t5));
-  Y_dot[9] = t1 - t7;
+  Y_dot[8] = 0.5*((qdd[0]*t3) + (qd[0]*t6));
+  Y_dot[9] = t1 - t8;
   Y_dot[10] = Scalar(0.0);
   Y_dot[11] = qdd[1];
 }
@@ -175,23 +178,24 @@ RLFJ_GENERATED_NOINLINE void regressor_ddot(const Scalar* q, const Scalar* qd, c
   const Scalar t0 = cos(q[1]);
   const Scalar t1 = q4d[0]*t0;
   const Scalar t2 = sin(q[1]);
-  const Scalar t3 = (qdd[0]*t2) + (qd[0]*qd[1]*t0);
-  const Scalar t4 = qd[1]*qdd[1]*t0;
-  const Scalar t5 = (qd[1]*qd[1]*t2) - (qdd[1]*t0);
-  const Scalar t6 = qd[1]*t5;
-  const Scalar t7 = q3d[1]*t2;
-  const Scalar t8 = q3d[0]*qd[1]*t2;
-  const Scalar t9 = 0.5*((q3d[0]*t2) - (qd[0]*t5)) + (qd[1]*qdd[0]*t0);
-  const Scalar t10 = (qd[1]*qd[1]*t0) + (qdd[1]*t2);
-  const Scalar t11 = qdd[0]*t10;
-  Y_ddot[2] = t1 - (qdd[1]*t3) - (qd[0]*(t4 - 0.5*(t6 - t7))) - 0.5*((q3d[1]*qd[0]*t2) + t8) - (qd[1]*t9) - 2.0*(t8 + t11);
-  Y_ddot[3] = (q4d[1]*t0) - 3.0*((q3d[1]*qd[1]*t2) + (qdd[1]*t10)) - (qd[1]*(2.0*t4 - t6 + t7));
+  const Scalar t3 = qd[1]*t0;
+  const Scalar t4 = (qdd[0]*t2) + (qd[0]*t3);
+  const Scalar t5 = qd[1]*t2;
+  const Scalar t6 = (qd[1]*t5) - (qdd[1]*t0);
+  const Scalar t7 = (qdd[1]*t3) - 0.5*((qd[1]*t6) - (q3d[1]*t2));
+  const Scalar t8 = qd[0]*t2;
+  const Scalar t9 = q3d[0]*t5;
+  const Scalar t10 = 0.5*((q3d[0]*t2) - (qd[0]*t6)) + (qdd[0]*t3);
+  const Scalar t11 = (qd[1]*t3) + (qdd[1]*t2);
+  const Scalar t12 = qdd[0]*t11;
+  Y_ddot[2] = t1 - (qdd[1]*t4) - (qd[0]*t7) - 0.5*((q3d[1]*t8) + t9) - (qd[1]*t10) - 2.0*(t9 + t12);
+  Y_ddot[3] = (q4d[1]*t0) - 3.0*((q3d[1]*t5) + (qdd[1]*t11)) - (qd[1]*(2.0*t7));
   Y_ddot[4] = q3d[0];
   Y_ddot[5] = Scalar(0.0);
   Y_ddot[6] = Scalar(0.0);
   Y_ddot[7] = q4d[0] + q4d[1];
-  Y_ddot[8] = (qdd[0]*t3) + (qd[0]*t9) + 0.5*(q3d[0]*qd[0]*t2);
-  Y_ddot[9] = t1 - 2.0*t8 - t11;
+  Y_ddot[8] = (qdd[0]*t4) + (qd[0]*t10) + 0.5*(q3d[0]*t8);
+  Y_ddot[9] = t1 - 2.0*t9 - t12;
   Y_ddot[10] = Scalar(0.0);
   Y_ddot[11] = q3d[1];
 }
@@ -222,10 +226,10 @@ RLFJ_GENERATED_NOINLINE void evaluate_all(const Scalar* q, const Scalar* qd, con
   M[1] = t1;
   M[2] = t1;
   M[3] = theta[1];
-  const Scalar t2 = qd[0]*theta[2];
-  const Scalar t3 = sin(q[1]);
-  h[0] = -(qd[1]*((0.5*t2 + (qd[1]*theta[3])) + 0.5*t2)*t3);
-  h[1] = 0.5*(qd[0]*qd[0]*theta[2]*t3);
+  const Scalar t2 = sin(q[1]);
+  const Scalar t3 = theta[2]*(qd[0]*t2);
+  h[0] = -((qd[1]*(0.5*t3 + (theta[3]*(qd[1]*t2)))) + 0.5*(qd[1]*t3));
+  h[1] = 0.5*(qd[0]*t3);
   f[0] = qd[0]*theta[4];
   f[1] = qd[1]*theta[5];
 }
