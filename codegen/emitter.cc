@@ -118,7 +118,7 @@ class Canonicalizer {
   }
 
   // Shares partial products and sums across every node reachable from
-  // `roots`: a pair of factors a·b, or of terms a ± b, that occurs in two or
+  // `roots`: a pair of factors a·b, or of terms a + r·b, that occurs in two or
   // more nodes becomes a node of its own, computed once (e.g. q̇1 q̇2 of
   // q̇1 q̇2 c2 c3 and q̇1 q̇2 s2 s3; the partial sum s2 c3 + c2 s3 of several
   // sums). Each shared occurrence saves one operation and the new node costs
@@ -183,12 +183,13 @@ class Canonicalizer {
       for (int id : where) {
         if (id == reciprocal) continue;
         Mutate(id, [&](Node& n) {
-          for (auto& [child, k] : n.factors)
-            if (child == d) {
-              child = reciprocal;
-              k = -k;
-            }
+          std::map<int, int> exps;  // merged, should the product hold 1/d already
+          for (const auto& [child, k] : n.factors) exps[child == d ? reciprocal : child] += child == d ? -k : k;
+          n.factors.clear();
+          for (const auto& [child, k] : exps)
+            if (k != 0) n.factors.emplace_back(child, k);
           SortFactors(n);
+          if (n.factors.empty()) MakeConstantLeaf(n);
         });
       }
     }
