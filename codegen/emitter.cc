@@ -51,11 +51,7 @@ struct Scaled {
 
 class Canonicalizer {
  public:
-  Canonicalizer(const Dag& dag, const std::vector<std::pair<GiNaC::symbol, std::string>>& inputs,
-                bool factor_common)
-      : dag_(dag), factor_common_(factor_common) {
-    SetInputs(inputs);
-  }
+  Canonicalizer(const Dag& dag, bool factor_common) : dag_(dag), factor_common_(factor_common) {}
 
   // The inputs of the function whose expressions are converted next (one
   // graph can hold several functions; a symbol has the same text in each).
@@ -204,7 +200,6 @@ class Canonicalizer {
       if (std::tie(kind, a, b) != std::tie(o.kind, o.a, o.b)) return std::tie(kind, a, b) < std::tie(o.kind, o.a, o.b);
       return ratio.compare(o.ratio) < 0;
     }
-    bool operator==(const PairId& o) const { return !(*this < o) && !(o < *this); }
   };
   bool RankLess(const PairId& x, const PairId& y) const {
     const auto kx = std::make_tuple(x.kind, nodes_[x.a].key, nodes_[x.b].key);
@@ -814,7 +809,7 @@ namespace {
 // computed by the same operations in both, so they agree to the last bit.
 std::vector<std::string> EmitCppWith(const Dag& dag, const std::vector<EmitFunction>& group, bool factor_common,
                                      std::vector<EmitStats>* stats_out) {
-  Canonicalizer canon(dag, {}, factor_common);
+  Canonicalizer canon(dag, factor_common);
   struct Converted {
     std::vector<Scaled> guards;
     std::vector<std::vector<Scaled>> outs;

@@ -23,11 +23,21 @@ namespace {
 using GiNaC::ex;
 using GiNaC::symbol;
 
-std::string Emit(const ex& e, const std::vector<symbol>& syms) {
+// f(x) -> out[k] = outputs[k], the k-th symbol read as x[k].
+EmitStats EmitOutputs(const std::vector<ex>& outputs, const std::vector<symbol>& syms, std::string* text) {
   Dag dag;
-  EmitFunction f{"f", "test", {"x", "out"}, {}, {{"out", {dag.Add(e)}}}, {}};
+  EmitFunction f{"f", "test", {"x", "out"}, {}, {{"out", {}}}, {}};
+  for (const ex& e : outputs) f.outputs[0].values.push_back(dag.Add(e));
   for (size_t i = 0; i < syms.size(); ++i) f.inputs.emplace_back(syms[i], "x[" + std::to_string(i) + "]");
-  return EmitCpp(dag, f, nullptr);
+  EmitStats st;
+  *text = EmitCpp(dag, f, &st);
+  return st;
+}
+
+std::string Emit(const ex& e, const std::vector<symbol>& syms) {
+  std::string text;
+  EmitOutputs({e}, syms, &text);
+  return text;
 }
 
 TEST(Emitter, TextDoesNotDependOnOperandOrderOrSignOfSums) {
@@ -81,16 +91,6 @@ TEST(Emitter, TakesFactorsCommonToEveryTermOutOfASum) {
   const std::string s = EmitCpp(dag, f, &st);
   // 4 sin/cos, the shared sum 3, one product by x (each term by itself: 12).
   EXPECT_EQ(st.flops, 8u) << s;
-}
-
-EmitStats EmitOutputs(const std::vector<ex>& outputs, const std::vector<symbol>& syms, std::string* text) {
-  Dag dag;
-  EmitFunction f{"f", "test", {"x", "out"}, {}, {{"out", {}}}, {}};
-  for (const ex& e : outputs) f.outputs[0].values.push_back(dag.Add(e));
-  for (size_t i = 0; i < syms.size(); ++i) f.inputs.emplace_back(syms[i], "x[" + std::to_string(i) + "]");
-  EmitStats st;
-  *text = EmitCpp(dag, f, &st);
-  return st;
 }
 
 TEST(Emitter, SharesPartialProductsAcrossOutputs) {
